@@ -1,0 +1,38 @@
+# Quick start: `make demo` and `make test` on a fresh Debian machine.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+# Debian packages the build, the figures and the tests need.
+DEBIAN_PACKAGES := cmake g++ make pkg-config libtomlplusplus-dev libcli11-dev libhdf5-dev \
+  libstb-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: deps build demo test bench clean
+
+deps:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/shakebox run examples/reference.toml --out out/demo --set run.duration=2 \
+	  --set prepare.settling_time=0.5 --vtk
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
+
+bench: build
+	$(BUILD)/bench/shakebox_bench
+	$(BUILD)/shakebox bench examples/reference.toml --steps 20000
+
+clean:
+	rm -rf $(BUILD)

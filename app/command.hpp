@@ -1,0 +1,25 @@
+// Subcommands register themselves here, one small file each (app/cmd_*.cpp), so adding
+// a command never touches main.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace shakebox::app {
+
+using CommandSetup = std::function<void(CLI::App& root)>;
+
+std::vector<CommandSetup>& command_setups();
+
+inline bool register_command(CommandSetup setup) {
+  command_setups().push_back(std::move(setup));
+  return true;
+}
+
+// Exit codes: 0 success, 1 the work failed (e.g. a run stopped on an unphysical state),
+// 2 bad input, refused before any work.
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace shakebox::app

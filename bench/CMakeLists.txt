@@ -1,0 +1,7 @@
+file(GLOB_RECURSE SHAKEBOX_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(SHAKEBOX_BENCH_SOURCES)
+  add_executable(shakebox_bench ${SHAKEBOX_BENCH_SOURCES})
+  target_link_libraries(shakebox_bench PRIVATE shakebox_lib benchmark::benchmark benchmark::benchmark_main)
+  add_test(NAME bench_smoke COMMAND shakebox_bench --benchmark_min_time=0.01)
+  set_tests_properties(bench_smoke PROPERTIES LABELS bench)
+endif()

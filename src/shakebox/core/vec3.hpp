@@ -1,0 +1,31 @@
+// Three-vector of doubles for the per-contact algebra of the force laws.
+// Particle state itself lives in structure-of-arrays form (particles.hpp); Vec3 is the
+// value type the contact kernels assemble from those arrays, so everything inlines.
+#pragma once
+
+#include <cmath>
+
+namespace shakebox::core {
+
+struct Vec3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+
+  constexpr Vec3& operator+=(const Vec3& o) noexcept { x += o.x; y += o.y; z += o.z; return *this; }
+  constexpr Vec3& operator-=(const Vec3& o) noexcept { x -= o.x; y -= o.y; z -= o.z; return *this; }
+  constexpr Vec3& operator*=(double s) noexcept { x *= s; y *= s; z *= s; return *this; }
+};
+
+constexpr Vec3 operator+(Vec3 a, const Vec3& b) noexcept { return a += b; }
+constexpr Vec3 operator-(Vec3 a, const Vec3& b) noexcept { return a -= b; }
+constexpr Vec3 operator-(const Vec3& a) noexcept { return {-a.x, -a.y, -a.z}; }
+constexpr Vec3 operator*(Vec3 a, double s) noexcept { return a *= s; }
+constexpr Vec3 operator*(double s, Vec3 a) noexcept { return a *= s; }
+constexpr double dot(const Vec3& a, const Vec3& b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) noexcept { return std::sqrt(dot(a, a)); }
+
+}  // namespace shakebox::core
