@@ -22,4 +22,9 @@ inline bool register_command(CommandSetup setup) {
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
+// Thrown by a command whose work ended without success, to leave with that exit code.
+struct ExitCode {
+  int code;
+};
+
 }  // namespace shakebox::app

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = root.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
+  } catch (const ExitCode& e) {
+    return e.code;
   } catch (const shakebox::core::InputError& e) {
     std::fprintf(stderr, "shakebox: error: %s\n", e.what());
     return kExitBadInput;

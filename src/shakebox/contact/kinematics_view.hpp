@@ -1,0 +1,37 @@
+// Read-only view of the particle state the force kernels need. The velocities are those
+// the force laws see, which the thesis' scheme extrapolates (integrate/kick_drift.hpp).
+#pragma once
+
+#include <cstdint>
+
+namespace shakebox::contact {
+
+struct KinematicsView {
+  const double *x, *y, *z;
+  const double *vx, *vy, *vz;
+  const double *wx, *wy, *wz;
+  const double* radius;
+  const std::int32_t* material;
+};
+
+struct ForceView {
+  double *fx, *fy, *fz;
+  double *tx, *ty, *tz;
+};
+
+// Largest overlaps met by a kernel: relative to the smaller radius, and absolute [m].
+struct OverlapStats {
+  double max_fraction = 0.0;
+  double max_overlap = 0.0;
+  void include(double overlap, double radius) noexcept {
+    max_overlap = overlap > max_overlap ? overlap : max_overlap;
+    const double f = overlap / radius;
+    max_fraction = f > max_fraction ? f : max_fraction;
+  }
+  void merge(const OverlapStats& o) noexcept {
+    max_overlap = o.max_overlap > max_overlap ? o.max_overlap : max_overlap;
+    max_fraction = o.max_fraction > max_fraction ? o.max_fraction : max_fraction;
+  }
+};
+
+}  // namespace shakebox::contact

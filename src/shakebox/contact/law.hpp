@@ -1,0 +1,62 @@
+// A contact law is the composition of a normal, a tangential and a rolling sub-model
+// (thesis 3.2.2-3.2.3), each a small value type; the kernels take the law as a template
+// parameter so that everything inlines and no call per contact is virtual.
+#pragma once
+
+#include <concepts>
+#include <type_traits>
+
+#include "shakebox/contact/contact_geometry.hpp"
+#include "shakebox/contact/normal_hertz_viscoelastic.hpp"
+#include "shakebox/contact/normal_linear_dashpot.hpp"
+#include "shakebox/contact/rolling_brilliantov_poschel.hpp"
+#include "shakebox/contact/tangential_cundall_strack.hpp"
+#include "shakebox/contact/tangential_haff_werner.hpp"
+#include "shakebox/contact/tangential_none.hpp"
+
+namespace shakebox::contact {
+
+template <class N>
+concept NormalModel = requires(const N n, const ContactGeometry& g) {
+  { n.force(g) } -> std::convertible_to<double>;
+};
+
+template <class T>
+concept TangentialModel = requires(const T t, const ContactGeometry& g, double fn, typename T::State& s) {
+  { t.force(g, fn, s) } -> std::same_as<Vec3>;
+};
+
+template <class R>
+concept RollingModel = requires(const R r, const ContactGeometry& g, double fn) {
+  { r.torque(g, fn) } -> std::same_as<Vec3>;
+};
+
+// What a contact does to body i: force, torque about i's centre, and the normal force.
+struct ContactForce {
+  Vec3 force;           // [N]
+  Vec3 torque;          // [N m]
+  double normal_force;  // F_n >= 0 [N]
+};
+
+template <NormalModel N, TangentialModel T, RollingModel R = RollingNone>
+struct ContactLaw {
+  using Normal = N;
+  using Tangential = T;
+  using Rolling = R;
+  using State = typename T::State;
+  static constexpr bool has_history = !std::is_empty_v<State>;
+
+  N normal;
+  T tangential;
+  R rolling;
+
+  [[nodiscard]] ContactForce evaluate(const ContactGeometry& g, State& state) const noexcept {
+    const double fn = normal.force(g);
+    const Vec3 ft = tangential.force(g, fn, state);
+    // The tangential force acts at the contact point, -R_i n from i's centre.
+    const Vec3 torque = cross(g.normal * (-g.radius_i), ft) + rolling.torque(g, fn);
+    return {g.normal * fn + ft, torque, fn};
+  }
+};
+
+}  // namespace shakebox::contact

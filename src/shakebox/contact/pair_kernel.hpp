@@ -1,0 +1,61 @@
+// The one loop over particle pairs: for each particle of a block, the sum over its
+// Verlet-list partners of the contact law (inlined, one law per material pair). Each
+// particle accumulates only its own force and torque, in list order, so the sums do not
+// depend on how particles are shared among threads.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "shakebox/contact/contact_geometry.hpp"
+#include "shakebox/contact/kinematics_view.hpp"
+#include "shakebox/contact/law.hpp"
+#include "shakebox/core/box.hpp"
+#include "shakebox/neighbor/verlet_list.hpp"
+
+namespace shakebox::contact {
+
+template <class Law>
+void pair_forces(const Law* laws, std::size_t material_count, const KinematicsView& k,
+                 const core::Box& box, const neighbor::VerletList& list,
+                 typename Law::State* history, double timestep, std::size_t first,
+                 std::size_t last, const ForceView& out, OverlapStats& stats) noexcept {
+  for (std::size_t i = first; i < last; ++i) {
+    Vec3 force{}, torque{};
+    const Vec3 vi{k.vx[i], k.vy[i], k.vz[i]};
+    const Vec3 wi{k.wx[i], k.wy[i], k.wz[i]};
+    const double ri = k.radius[i];
+    const Law* row = laws + static_cast<std::size_t>(k.material[i]) * material_count;
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t j = list.neighbor(e);
+      const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
+                   box.minimum_image(k.z[i] - k.z[j], 2)};
+      const double range = ri + k.radius[j];
+      const double r2 = dot(d, d);
+      if (r2 >= range * range) {
+        if constexpr (Law::has_history) history[e] = {};
+        continue;
+      }
+      const double distance = std::sqrt(r2);
+      const ContactGeometry g = pair_geometry(d, distance, ri, k.radius[j], vi,
+                                              {k.vx[j], k.vy[j], k.vz[j]}, wi,
+                                              {k.wx[j], k.wy[j], k.wz[j]}, timestep);
+      typename Law::State scratch{};
+      typename Law::State& state = [&]() -> typename Law::State& {
+        if constexpr (Law::has_history) return history[e]; else return scratch;
+      }();
+      const ContactForce c = row[k.material[j]].evaluate(g, state);
+      force += c.force;
+      torque += c.torque;
+      stats.include(g.overlap, ri < k.radius[j] ? ri : k.radius[j]);
+    }
+    out.fx[i] += force.x;
+    out.fy[i] += force.y;
+    out.fz[i] += force.z;
+    out.tx[i] += torque.x;
+    out.ty[i] += torque.y;
+    out.tz[i] += torque.z;
+  }
+}
+
+}  // namespace shakebox::contact

@@ -1,0 +1,45 @@
+// Cundall-Strack tangential spring with history, thesis eq. 4.32-4.34 (Cundall & Strack,
+// Geotechnique 29, 47, 1979): the spring stretches by the integrated tangential surface
+// displacement zeta, F_t = -k_t zeta - gamma_t v_t, capped at mu F_n. In 3D the spring is
+// kept in the tangent plane as the normal turns (length preserved), and on sliding it is
+// shortened to the Coulomb limit so that it does not store more than friction allows.
+#pragma once
+
+#include <cmath>
+
+#include "shakebox/contact/contact_geometry.hpp"
+
+namespace shakebox::contact {
+
+struct TangentialCundallStrack {
+  double stiffness = 0.0;  // k_t [N/m]
+  double friction = 0.0;   // Coulomb coefficient mu
+  double damping = 0.0;    // gamma_t [N s/m], optional viscous part
+
+  struct State {
+    Vec3 displacement;  // zeta [m]
+  };
+
+  [[nodiscard]] Vec3 force(const ContactGeometry& g, double normal_force, State& s) const noexcept {
+    const Vec3 vt = tangential_velocity(g);
+    Vec3 zeta = s.displacement;
+    const double length = norm(zeta);
+    if (length > 0.0) {
+      zeta -= g.normal * dot(zeta, g.normal);
+      const double projected = norm(zeta);
+      zeta = projected > 0.0 ? zeta * (length / projected) : Vec3{};
+    }
+    zeta += vt * g.timestep;
+    Vec3 f = zeta * (-stiffness) - vt * damping;
+    const double magnitude = norm(f);
+    const double cap = friction * normal_force;
+    if (magnitude > cap) {
+      f = magnitude > 0.0 ? f * (cap / magnitude) : Vec3{};
+      zeta = stiffness > 0.0 ? (f + vt * damping) * (-1.0 / stiffness) : Vec3{};
+    }
+    s.displacement = zeta;
+    return f;
+  }
+};
+
+}  // namespace shakebox::contact

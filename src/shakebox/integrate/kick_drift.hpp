@@ -1,0 +1,32 @@
+// The update pass of one time step over a block of particles: kick velocities with the
+// current forces, drift positions, and record how far particles moved since the last
+// neighbour-list build. One pass, vectorisable, no branches on particle data.
+#pragma once
+
+#include <cstddef>
+
+#include "shakebox/core/box.hpp"
+#include "shakebox/core/particles.hpp"
+#include "shakebox/neighbor/verlet_list.hpp"
+
+namespace shakebox::integrate {
+
+struct KickDrift {
+  double timestep = 0.0;         // [s]
+  double kick_translation = 0.0; // fraction of dt by which v is kicked with a
+  double kick_rotation = 0.0;    // fraction of dt by which w is kicked with alpha
+  bool confine_to_floor = false; // eq. 3.28, z = min(R, z): a non-Newtonian study switch
+  // Thesis scheme only: where the laws' velocity v + dt/2 a (eq. 3.27) goes; else null.
+  double *law_vx = nullptr, *law_vy = nullptr, *law_vz = nullptr;
+};
+
+void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
+                const core::Box& box, const double* x_ref, const double* y_ref,
+                const double* z_ref, neighbor::DisplacementBounds& moved) noexcept;
+
+// v += fraction dt a and w += fraction dt alpha, no drift: the closing half kick of
+// velocity Verlet that makes velocities synchronous with positions.
+void kick(core::Particles& p, double fraction_dt, double rotation_fraction_dt, std::size_t first,
+          std::size_t last) noexcept;
+
+}  // namespace shakebox::integrate

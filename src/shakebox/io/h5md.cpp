@@ -1,0 +1,394 @@
+// H5MD 1.1 snapshots (de Buyl et al., Comput. Phys. Commun. 185, 1546, 2014; spec at
+// nongnu.org/h5md): one frame per file, so every time-dependent element holds exactly one
+// step. Written through the HDF5 C API with every identifier owned by a Handle, so no path,
+// success or error, leaks one; HDF5's own stderr printing is silenced and its innermost
+// message is folded into the SnapshotError instead.
+#include <hdf5.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "shakebox/io/atomic_file.hpp"
+#include "shakebox/io/snapshot.hpp"
+
+namespace shakebox::io {
+namespace {
+
+// Owns one HDF5 identifier and closes it with the function that matches its kind.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) noexcept : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { close(); }
+  [[nodiscard]] hid_t get() const noexcept { return id_; }
+  // Returns HDF5's status so the writer can tell a failed final flush from success.
+  herr_t close() noexcept {
+    const herr_t status = id_ >= 0 ? closer_(id_) : 0;
+    id_ = H5I_INVALID_HID;
+    return status;
+  }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// Silences HDF5's automatic error printing for one call and restores it afterwards, so the
+// library leaves the caller's error handling as it found it.
+class QuietHdf5 {
+ public:
+  QuietHdf5() noexcept {
+    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  QuietHdf5(const QuietHdf5&) = delete;
+  QuietHdf5& operator=(const QuietHdf5&) = delete;
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
+
+ private:
+  H5E_auto2_t function_ = nullptr;
+  void* data_ = nullptr;
+};
+
+herr_t innermost_message(unsigned depth, const H5E_error2_t* error, void* out) {
+  if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
+  return 0;
+}
+
+// Ties HDF5 calls to the file they concern, so every failure names it.
+class H5File {
+ public:
+  explicit H5File(std::filesystem::path report_as) : report_as_(std::move(report_as)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    std::string detail;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost_message, &detail);
+    H5Eclear2(H5E_DEFAULT);
+    throw SnapshotError(report_as_, detail.empty() ? what : what + " (HDF5: " + detail + ")");
+  }
+  hid_t check(hid_t id, const std::string& what) const {
+    if (id < 0) fail(what);
+    return id;
+  }
+  void check(herr_t status, const std::string& what) const {
+    if (status < 0) fail(what);
+  }
+
+ private:
+  std::filesystem::path report_as_;
+};
+
+// ---- writing ----
+
+Handle create_group(const H5File& f, hid_t parent, const char* name) {
+  return {f.check(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  std::string("cannot create group ") + name),
+          H5Gclose};
+}
+
+void write_attribute(const H5File& f, hid_t object, const char* name, hid_t file_type,
+                     hid_t memory_type, const std::vector<hsize_t>& dims, const void* data) {
+  Handle space(dims.empty() ? H5Screate(H5S_SCALAR)
+                            : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+               H5Sclose);
+  f.check(space.get(), "cannot create dataspace");
+  Handle attribute(f.check(H5Acreate2(object, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                           std::string("cannot create attribute ") + name),
+                   H5Aclose);
+  f.check(H5Awrite(attribute.get(), memory_type, data), std::string("cannot write attribute ") + name);
+}
+
+// Fixed-length, NUL-terminated ASCII strings, as the H5MD examples and h5py read them.
+void write_string_attribute(const H5File& f, hid_t object, const char* name,
+                            const std::vector<std::string>& values, bool scalar) {
+  std::size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size() + 1);
+  std::vector<char> packed(width * values.size(), '\0');
+  for (std::size_t k = 0; k < values.size(); ++k) std::copy(values[k].begin(), values[k].end(), packed.begin() + static_cast<std::ptrdiff_t>(k * width));
+  Handle type(f.check(H5Tcopy(H5T_C_S1), "cannot create string type"), H5Tclose);
+  f.check(H5Tset_size(type.get(), width), "cannot size string type");
+  f.check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), "cannot set string padding");
+  const std::vector<hsize_t> dims = scalar ? std::vector<hsize_t>{} : std::vector<hsize_t>{values.size()};
+  write_attribute(f, object, name, type.get(), type.get(), dims, packed.data());
+}
+
+void write_dataset(const H5File& f, hid_t parent, const char* name, hid_t file_type,
+                   hid_t memory_type, const std::vector<hsize_t>& dims, const void* data) {
+  Handle space(f.check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+                       "cannot create dataspace"),
+               H5Sclose);
+  Handle dataset(f.check(H5Dcreate2(parent, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         std::string("cannot create dataset ") + name),
+                 H5Dclose);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  // An empty vector's data() may be null, which H5Dwrite rejects even for zero elements.
+  if (count == 0) return;
+  f.check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+          std::string("cannot write dataset ") + name);
+}
+
+// An H5MD time-dependent element: step and time of shape (1) beside value of shape (1, ...).
+void write_time_element(const H5File& f, hid_t parent, const char* name, const Snapshot& s,
+                        hid_t file_type, hid_t memory_type, std::vector<hsize_t> value_dims,
+                        const void* value) {
+  Handle group = create_group(f, parent, name);
+  write_dataset(f, group.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, {1}, &s.step);
+  write_dataset(f, group.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {1}, &s.time);
+  value_dims.insert(value_dims.begin(), 1);
+  write_dataset(f, group.get(), "value", file_type, memory_type, value_dims, value);
+}
+
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b,
+                               const std::vector<double>& c) {
+  std::vector<double> out(3 * a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out[3 * i] = a[i];
+    out[3 * i + 1] = b[i];
+    out[3 * i + 2] = c[i];
+  }
+  return out;
+}
+
+void write_file(const H5File& f, const std::filesystem::path& temporary, const Snapshot& s) {
+  Handle file(f.check(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                      "cannot create HDF5 file"),
+              H5Fclose);
+  {
+    Handle h5md = create_group(f, file.get(), "h5md");
+    const std::array<int, 2> version{1, 1};
+    write_attribute(f, h5md.get(), "version", H5T_STD_I32LE, H5T_NATIVE_INT, {2}, version.data());
+    Handle author = create_group(f, h5md.get(), "author");
+    write_string_attribute(f, author.get(), "name", {"shakebox"}, true);
+    Handle creator = create_group(f, h5md.get(), "creator");
+    write_string_attribute(f, creator.get(), "name", {"shakebox"}, true);
+    write_string_attribute(f, creator.get(), "version", {SHAKEBOX_VERSION}, true);
+  }
+  {
+    Handle particles = create_group(f, file.get(), "particles");
+    Handle all = create_group(f, particles.get(), "all");
+    Handle box = create_group(f, all.get(), "box");
+    const int dimension = 3;
+    write_attribute(f, box.get(), "dimension", H5T_STD_I32LE, H5T_NATIVE_INT, {}, &dimension);
+    std::vector<std::string> boundary;
+    for (bool p : s.box.periodic) boundary.emplace_back(p ? "periodic" : "none");
+    write_string_attribute(f, box.get(), "boundary", boundary, false);
+    write_dataset(f, box.get(), "edges", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, s.box.length.data());
+
+    const hsize_t n = s.size();
+    const auto position = interleave(s.x, s.y, s.z);
+    const auto velocity = interleave(s.vx, s.vy, s.vz);
+    const auto angular_velocity = interleave(s.wx, s.wy, s.wz);
+    write_time_element(f, all.get(), "position", s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, position.data());
+    write_time_element(f, all.get(), "velocity", s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, velocity.data());
+    write_time_element(f, all.get(), "angular_velocity", s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3},
+                       angular_velocity.data());
+    write_time_element(f, all.get(), "id", s, H5T_STD_I64LE, H5T_NATIVE_INT64, {n}, s.id.data());
+    write_dataset(f, all.get(), "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n}, s.radius.data());
+  }
+  {
+    Handle observables = create_group(f, file.get(), "observables");
+    write_time_element(f, observables.get(), "tray_displacement", s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {},
+                       &s.tray_displacement);
+    write_time_element(f, observables.get(), "tray_velocity", s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {},
+                       &s.tray_velocity);
+  }
+  // Every object above is closed, so this close really writes the file; a failure here
+  // (disk full) must stop the rename.
+  f.check(file.close(), "cannot close HDF5 file");
+}
+
+// ---- reading ----
+
+struct Array {
+  std::vector<hsize_t> dims;
+  std::size_t count = 1;
+};
+
+// Opens path as a dataset of the expected class (float or integer) and rank.
+Array inspect(const H5File& f, hid_t dataset, const std::string& path, H5T_class_t expected_class, int rank) {
+  Handle type(f.check(H5Dget_type(dataset), "cannot read the type of " + path), H5Tclose);
+  if (H5Tget_class(type.get()) != expected_class) {
+    f.fail(path + " is not " + (expected_class == H5T_FLOAT ? "floating-point" : "integer") + " data");
+  }
+  Handle space(f.check(H5Dget_space(dataset), "cannot read the shape of " + path), H5Sclose);
+  const int actual_rank = H5Sget_simple_extent_ndims(space.get());
+  if (actual_rank != rank) {
+    f.fail(path + " has rank " + std::to_string(actual_rank) + ", expected " + std::to_string(rank));
+  }
+  Array a;
+  a.dims.resize(static_cast<std::size_t>(rank));
+  f.check(H5Sget_simple_extent_dims(space.get(), a.dims.data(), nullptr), "cannot read the shape of " + path);
+  for (hsize_t d : a.dims) a.count *= static_cast<std::size_t>(d);
+  return a;
+}
+
+std::string shape(const std::vector<hsize_t>& dims) {
+  std::string out = "(";
+  for (std::size_t k = 0; k < dims.size(); ++k) {
+    if (k) out += ", ";
+    out += std::to_string(dims[k]);
+  }
+  return out + ")";
+}
+
+template <class T>
+std::vector<T> read_dataset(const H5File& f, hid_t file, const std::string& path, const std::vector<hsize_t>& dims) {
+  constexpr bool is_float = std::is_floating_point_v<T>;
+  Handle dataset(f.check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "missing dataset " + path), H5Dclose);
+  const Array a = inspect(f, dataset.get(), path, is_float ? H5T_FLOAT : H5T_INTEGER, static_cast<int>(dims.size()));
+  if (a.dims != dims) f.fail(path + " has shape " + shape(a.dims) + ", expected " + shape(dims));
+  std::vector<T> out(a.count);
+  if (a.count > 0) {
+    f.check(H5Dread(dataset.get(), is_float ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64, H5S_ALL, H5S_ALL,
+                    H5P_DEFAULT, out.data()),
+            "cannot read " + path);
+  }
+  return out;
+}
+
+// The particle count, taken from position/value, against which every other array is checked.
+std::size_t particle_count(const H5File& f, hid_t file) {
+  const std::string path = "/particles/all/position/value";
+  Handle dataset(f.check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "missing dataset " + path), H5Dclose);
+  const Array a = inspect(f, dataset.get(), path, H5T_FLOAT, 3);
+  if (a.dims[0] != 1) f.fail(path + " holds " + std::to_string(a.dims[0]) + " frames; a snapshot holds one");
+  if (a.dims[2] != 3) f.fail(path + " is not three-dimensional");
+  return static_cast<std::size_t>(a.dims[1]);
+}
+
+// Reads one time-dependent element's value and checks that its step and time match the frame's.
+template <class T>
+std::vector<T> read_time_element(const H5File& f, hid_t file, const std::string& path, std::vector<hsize_t> value_dims,
+                                 const Snapshot& frame) {
+  const auto step = read_dataset<std::int64_t>(f, file, path + "/step", {1});
+  const auto time = read_dataset<double>(f, file, path + "/time", {1});
+  // Bitwise, so that a NaN time (a run that blew up) still reads back.
+  if (step[0] != frame.step || std::memcmp(&time[0], &frame.time, sizeof(double)) != 0) f.fail(path + " is from another step than the position");
+  value_dims.insert(value_dims.begin(), 1);
+  return read_dataset<T>(f, file, path + "/value", value_dims);
+}
+
+// Accepts fixed- and variable-length strings: h5py writes the latter by default.
+std::vector<std::string> read_string_attribute(const H5File& f, hid_t file, const char* object, const char* name) {
+  const std::string where = std::string(object) + " attribute " + name;
+  Handle attribute(f.check(H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT), "missing " + where),
+                   H5Aclose);
+  Handle type(f.check(H5Aget_type(attribute.get()), "cannot read the type of " + where), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING) f.fail(where + " is not a string");
+  Handle space(f.check(H5Aget_space(attribute.get()), "cannot read the shape of " + where), H5Sclose);
+  const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  if (count < 0) f.fail("cannot read the shape of " + where);
+  std::vector<std::string> out;
+  if (H5Tis_variable_str(type.get()) > 0) {
+    Handle memory(f.check(H5Tcopy(H5T_C_S1), "cannot create string type"), H5Tclose);
+    f.check(H5Tset_size(memory.get(), H5T_VARIABLE), "cannot size string type");
+    std::vector<char*> raw(static_cast<std::size_t>(count), nullptr);
+    const herr_t status = H5Aread(attribute.get(), memory.get(), raw.data());
+    for (char* r : raw) {
+      if (status >= 0 && r != nullptr) out.emplace_back(r);
+      H5free_memory(r);
+    }
+    f.check(status, "cannot read " + where);
+    return out;
+  }
+  const std::size_t width = H5Tget_size(type.get());
+  std::vector<char> packed(width * static_cast<std::size_t>(count) + 1, '\0');
+  f.check(H5Aread(attribute.get(), type.get(), packed.data()), "cannot read " + where);
+  for (hssize_t k = 0; k < count; ++k) {
+    const char* begin = packed.data() + static_cast<std::size_t>(k) * width;
+    out.emplace_back(begin, std::find(begin, begin + width, '\0'));
+    while (!out.back().empty() && out.back().back() == ' ') out.back().pop_back();  // space padding
+  }
+  return out;
+}
+
+core::Box read_box(const H5File& f, hid_t file) {
+  const char* path = "/particles/all/box";
+  Handle attribute(f.check(H5Aopen_by_name(file, path, "dimension", H5P_DEFAULT, H5P_DEFAULT),
+                           std::string("missing ") + path + " attribute dimension"),
+                   H5Aclose);
+  int dimension = 0;
+  f.check(H5Aread(attribute.get(), H5T_NATIVE_INT, &dimension), std::string("cannot read ") + path + " dimension");
+  if (dimension != 3) f.fail(std::string(path) + " has dimension " + std::to_string(dimension) + ", expected 3");
+  const auto boundary = read_string_attribute(f, file, path, "boundary");
+  if (boundary.size() != 3) f.fail(std::string(path) + " boundary does not have 3 entries");
+  core::Box box;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (boundary[k] != "periodic" && boundary[k] != "none") f.fail("unknown boundary \"" + boundary[k] + "\"");
+    box.periodic[k] = boundary[k] == "periodic";
+  }
+  const auto edges = read_dataset<double>(f, file, std::string(path) + "/edges", {3});
+  std::copy(edges.begin(), edges.end(), box.length.begin());
+  return box;
+}
+
+void split(const std::vector<double>& xyz, std::vector<double>& a, std::vector<double>& b, std::vector<double>& c) {
+  const std::size_t n = xyz.size() / 3;
+  a.resize(n);
+  b.resize(n);
+  c.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = xyz[3 * i];
+    b[i] = xyz[3 * i + 1];
+    c[i] = xyz[3 * i + 2];
+  }
+}
+
+}  // namespace
+
+void write_h5md(const std::filesystem::path& file, const Snapshot& snapshot) {
+  const std::size_t n = snapshot.size();
+  for (std::size_t size : {snapshot.id.size(), snapshot.radius.size(), snapshot.y.size(), snapshot.z.size(),
+                           snapshot.vx.size(), snapshot.vy.size(), snapshot.vz.size(), snapshot.wx.size(),
+                           snapshot.wy.size(), snapshot.wz.size()}) {
+    if (size != n) throw std::invalid_argument(file.string() + ": snapshot arrays differ in length");
+  }
+  const QuietHdf5 quiet;
+  const H5File f(file);
+  write_atomic(file, [&](const std::filesystem::path& temporary) { write_file(f, temporary, snapshot); });
+}
+
+Snapshot read_h5md(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw SnapshotError(file, "no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw SnapshotError(file, "not a regular file");
+  const QuietHdf5 quiet;
+  const H5File f(file);
+  // H5Fis_hdf5 only looks for the signature; a truncated file passes it and fails in H5Fopen.
+  if (H5Fis_hdf5(file.c_str()) <= 0) f.fail("not an HDF5 file");
+  // Strong close: closing the file also closes anything a failed read left behind.
+  Handle access(f.check(H5Pcreate(H5P_FILE_ACCESS), "cannot create file access list"), H5Pclose);
+  f.check(H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG), "cannot set close degree");
+  Handle h5(f.check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, access.get()), "cannot open HDF5 file (truncated?)"),
+            H5Fclose);
+  const hid_t id = h5.get();
+  if (H5Lexists(id, "/h5md", H5P_DEFAULT) <= 0) f.fail("not an H5MD file: no /h5md group");
+
+  Snapshot s;
+  const std::size_t n = particle_count(f, id);
+  const hsize_t hn = n;
+  s.step = read_dataset<std::int64_t>(f, id, "/particles/all/position/step", {1})[0];
+  s.time = read_dataset<double>(f, id, "/particles/all/position/time", {1})[0];
+  s.box = read_box(f, id);
+  split(read_time_element<double>(f, id, "/particles/all/position", {hn, 3}, s), s.x, s.y, s.z);
+  split(read_time_element<double>(f, id, "/particles/all/velocity", {hn, 3}, s), s.vx, s.vy, s.vz);
+  split(read_time_element<double>(f, id, "/particles/all/angular_velocity", {hn, 3}, s), s.wx, s.wy, s.wz);
+  s.id = read_time_element<std::int64_t>(f, id, "/particles/all/id", {hn}, s);
+  s.radius = read_dataset<double>(f, id, "/particles/all/radius", {hn});
+  s.tray_displacement = read_time_element<double>(f, id, "/observables/tray_displacement", {}, s)[0];
+  s.tray_velocity = read_time_element<double>(f, id, "/observables/tray_velocity", {}, s)[0];
+  return s;
+}
+
+}  // namespace shakebox::io

@@ -1,0 +1,41 @@
+// Link cells (thesis 3.5.1): the box is cut into cells at least one interaction range
+// wide, so that contacts are sought only in a particle's own and the 26 adjacent cells.
+// Along a non-periodic axis coordinates outside the box are clamped into the edge cells.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "shakebox/core/box.hpp"
+
+namespace shakebox::neighbor {
+
+class LinkCells {
+ public:
+  // min_cell_size [m]: the largest interaction range (diameter plus skin).
+  LinkCells(const core::Box& box, double min_cell_size);
+
+  [[nodiscard]] std::size_t cell_of(double x, double y, double z) const noexcept;
+  [[nodiscard]] std::size_t cell_count() const noexcept { return counts_[0] * counts_[1] * counts_[2]; }
+  [[nodiscard]] const std::array<std::size_t, 3>& counts() const noexcept { return counts_; }
+  // Indices of the distinct cells adjacent to (and including) cell c, in a fixed order.
+  [[nodiscard]] const std::vector<std::uint32_t>& adjacent(std::size_t c) const noexcept {
+    return adjacent_[c];
+  }
+
+  // Counting sort of particles by cell: after the call, particles in cell c are
+  // order[start[c]] ... order[start[c+1]-1], in ascending index order.
+  void bin(const double* x, const double* y, const double* z, std::size_t n,
+           std::vector<std::size_t>& order, std::vector<std::size_t>& start) const;
+
+ private:
+  [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;
+  core::Box box_;
+  std::array<std::size_t, 3> counts_{};
+  std::array<double, 3> inv_size_{};
+  std::vector<std::vector<std::uint32_t>> adjacent_;
+};
+
+}  // namespace shakebox::neighbor

@@ -1,0 +1,35 @@
+#include "shakebox/neighbor/verlet_list.hpp"
+
+namespace shakebox::neighbor {
+
+void VerletList::build(const LinkCells& cells, const core::Box& box, const double* x,
+                       const double* y, const double* z, const double* radius, std::size_t n,
+                       double skin, const std::vector<std::size_t>& order,
+                       const std::vector<std::size_t>& start) {
+  offsets_.assign(n + 1, 0);
+  neighbors_.clear();
+  // Particles are visited in index order so the list, and every force sum, is the same
+  // whatever the binning history.
+  std::vector<std::size_t> cell_of_particle(n);
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+    for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle[order[k]] = c;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t c : cells.adjacent(cell_of_particle[i])) {
+      for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+        const std::size_t j = order[k];
+        if (j == i) continue;
+        const double dx = box.minimum_image(x[i] - x[j], 0);
+        const double dy = box.minimum_image(y[i] - y[j], 1);
+        const double dz = box.minimum_image(z[i] - z[j], 2);
+        const double range = radius[i] + radius[j] + skin;
+        if (dx * dx + dy * dy + dz * dz < range * range) {
+          neighbors_.push_back(static_cast<std::uint32_t>(j));
+        }
+      }
+    }
+    offsets_[i + 1] = neighbors_.size();
+  }
+}
+
+}  // namespace shakebox::neighbor

@@ -1,0 +1,68 @@
+// Verlet neighbour list over link cells: every pair closer than R_i + R_j + skin, stored
+// for both partners (a full list) so that each particle sums its own forces in a fixed
+// order: results are bit-identical for any thread count, with no atomics. The list stays
+// valid while relative displacements stay below the skin (see needs_rebuild).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "shakebox/core/box.hpp"
+#include "shakebox/neighbor/link_cells.hpp"
+
+namespace shakebox::neighbor {
+
+class VerletList {
+ public:
+  // Builds the list of particles binned by `cells` (order/start from LinkCells::bin).
+  void build(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
+             const double* z, const double* radius, std::size_t n, double skin,
+             const std::vector<std::size_t>& order, const std::vector<std::size_t>& start);
+
+  [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
+  [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
+  [[nodiscard]] std::uint32_t neighbor(std::size_t k) const noexcept { return neighbors_[k]; }
+  [[nodiscard]] std::size_t entries() const noexcept { return neighbors_.size(); }
+  [[nodiscard]] const std::vector<std::uint32_t>& neighbors() const noexcept { return neighbors_; }
+  [[nodiscard]] const std::vector<std::size_t>& offsets() const noexcept { return offsets_; }
+
+ private:
+  std::vector<std::size_t> offsets_{0};
+  std::vector<std::uint32_t> neighbors_;
+};
+
+// Rebuild criterion. For any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c|; with c
+// the centre of the bounding box of all displacements since the build, no pair can have
+// closed the skin while that box's diagonal is shorter than the skin. A layer carried as
+// a whole by the tray therefore keeps its list. Min and max are exact in any order, so
+// the decision is the same for any thread count.
+struct DisplacementBounds {
+  static constexpr double kEmptyLo = 1e300, kEmptyHi = -1e300;
+  double lo[3] = {kEmptyLo, kEmptyLo, kEmptyLo};
+  double hi[3] = {kEmptyHi, kEmptyHi, kEmptyHi};
+  void reset() noexcept {
+    for (int a = 0; a < 3; ++a) { lo[a] = kEmptyLo; hi[a] = kEmptyHi; }
+  }
+  void include(double dx, double dy, double dz) noexcept {
+    lo[0] = dx < lo[0] ? dx : lo[0]; hi[0] = dx > hi[0] ? dx : hi[0];
+    lo[1] = dy < lo[1] ? dy : lo[1]; hi[1] = dy > hi[1] ? dy : hi[1];
+    lo[2] = dz < lo[2] ? dz : lo[2]; hi[2] = dz > hi[2] ? dz : hi[2];
+  }
+  void merge(const DisplacementBounds& o) noexcept {
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = o.lo[a] < lo[a] ? o.lo[a] : lo[a];
+      hi[a] = o.hi[a] > hi[a] ? o.hi[a] : hi[a];
+    }
+  }
+  [[nodiscard]] double diagonal_squared() const noexcept {
+    double s = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      if (hi[a] < lo[a]) return 0.0;  // nothing included
+      s += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    }
+    return s;
+  }
+};
+
+}  // namespace shakebox::neighbor

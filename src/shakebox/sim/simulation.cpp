@@ -1,0 +1,364 @@
+#include "shakebox/sim/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include "shakebox/boundary/wall_kernel.hpp"
+#include "shakebox/contact/pair_kernel.hpp"
+#include "shakebox/integrate/kick_drift.hpp"
+
+namespace shakebox::sim {
+
+namespace {
+double largest_radius(const core::Particles& p) {
+  double r = 0.0;
+  for (double v : p.radius) r = std::max(r, v);
+  return r > 0.0 ? r : 1e-3;
+}
+
+// One law per material pair, of the type chosen at run time.
+template <class Law>
+void fill_tables(std::vector<Law>& pair, std::vector<Law>& wall, const ContactSetup& c) {
+  const auto& s = c.selection;
+  for (const auto& a : c.particle_materials) {
+    for (const auto& b : c.particle_materials) {
+      auto p = contact::particle_pair_parameters(a, b);
+      if (!c.particle_friction) p.friction = 0.0;
+      if (!c.particle_dissipation) {
+        p.dissipation = 0.0;
+        p.normal_damping = 0.0;
+      }
+      if (!c.rolling_friction) p.rolling_friction = 0.0;
+      pair.push_back(contact::law_from_parameters<Law>(s, p));
+    }
+    for (const auto& w : c.wall_materials) {
+      auto p = contact::particle_wall_parameters(a, w);
+      if (!c.rolling_friction) p.rolling_friction = 0.0;
+      wall.push_back(contact::law_from_parameters<Law>(s, p));
+    }
+  }
+}
+
+template <std::size_t I = 0, class Tables>
+void select_tables(Tables& out, const contact::AnyLaw& law, const ContactSetup& c) {
+  if constexpr (I < std::variant_size_v<contact::AnyLaw>) {
+    if (law.index() == I) {
+      std::variant_alternative_t<I, Tables> tables;
+      fill_tables(tables.pair, tables.wall, c);
+      out = std::move(tables);
+    } else {
+      select_tables<I + 1>(out, law, c);
+    }
+  }
+}
+
+// Per-thread scratch on its own cache line, so threads never share a written line.
+struct alignas(64) ThreadSlot {
+  neighbor::DisplacementBounds moved;
+  contact::OverlapStats overlaps;
+};
+}  // namespace
+
+Simulation::Simulation(core::Particles particles, const core::Box& box,
+                       std::vector<boundary::Plane> planes, const ContactSetup& contacts,
+                       const Settings& settings, double start_time, std::int64_t start_step)
+    : p_(std::move(particles)),
+      box_(box),
+      planes_(std::move(planes)),
+      settings_(settings),
+      particle_material_count_(contacts.particle_materials.size()),
+      wall_material_count_(contacts.wall_materials.size()),
+      cells_(box, 2.0 * largest_radius(p_) + settings.skin),
+      start_time_(start_time),
+      start_step_(start_step),
+      step_(start_step) {
+  if (!(settings_.timestep > 0.0)) throw std::invalid_argument("timestep must be positive");
+  if (settings_.threads < 1) settings_.threads = 1;
+  select_tables(laws_, contact::make_law(contacts.selection, contact::ContactParameters{}), contacts);
+  has_history_ = contacts.selection.tangential == contact::TangentialKind::CundallStrack;
+  for (const auto& m : p_.material) {
+    if (m < 0 || static_cast<std::size_t>(m) >= particle_material_count_) {
+      throw std::invalid_argument("particle material index out of range");
+    }
+  }
+  for (const auto& w : planes_) {
+    if (w.material < 0 || static_cast<std::size_t>(w.material) >= wall_material_count_) {
+      throw std::invalid_argument("wall material index out of range");
+    }
+  }
+  const std::size_t n = p_.size();
+  if (settings_.scheme == integrate::Scheme::Thesis) {
+    law_vx_ = p_.vx;
+    law_vy_ = p_.vy;
+    law_vz_ = p_.vz;
+  }
+  if (has_history_) wall_history_.assign(planes_.size() * n, {});
+  for (double& c : p_.x) c = box_.wrap(c, 0);
+  for (double& c : p_.y) c = box_.wrap(c, 1);
+  rebuild_list();
+}
+
+std::array<std::size_t, 2> Simulation::block(int thread, int threads) const noexcept {
+  const std::size_t n = p_.size();
+  const auto t = static_cast<std::size_t>(thread);
+  const auto nt = static_cast<std::size_t>(threads);
+  return {n * t / nt, n * (t + 1) / nt};
+}
+
+contact::KinematicsView Simulation::law_view() const noexcept {
+  const bool thesis = settings_.scheme == integrate::Scheme::Thesis;
+  return {p_.x.data(), p_.y.data(), p_.z.data(),
+          thesis ? law_vx_.data() : p_.vx.data(), thesis ? law_vy_.data() : p_.vy.data(),
+          thesis ? law_vz_.data() : p_.vz.data(),
+          p_.wx.data(), p_.wy.data(), p_.wz.data(), p_.radius.data(), p_.material.data()};
+}
+
+void Simulation::rebuild_list() {
+  const std::size_t n = p_.size();
+  cells_.bin(p_.x.data(), p_.y.data(), p_.z.data(), n, bin_order_, bin_start_);
+  const bool sort = settings_.sort_every > 0 && list_builds_ % settings_.sort_every == 0;
+  // new index k held old index order[k]; identity when not sorting.
+  std::vector<std::size_t> order;
+  if (sort) {
+    order = bin_order_;
+    p_.permute(order);
+    auto permute_array = [&](std::vector<double>& a) {
+      if (a.empty()) return;
+      std::vector<double> b(n);
+      for (std::size_t k = 0; k < n; ++k) b[k] = a[order[k]];
+      a.swap(b);
+    };
+    permute_array(law_vx_);
+    permute_array(law_vy_);
+    permute_array(law_vz_);
+    if (has_history_) {
+      auto old = wall_history_;
+      for (std::size_t w = 0; w < planes_.size(); ++w) {
+        for (std::size_t k = 0; k < n; ++k) wall_history_[w * n + k] = old[w * n + order[k]];
+      }
+    }
+    std::iota(bin_order_.begin(), bin_order_.end(), std::size_t{0});
+  }
+  neighbor::VerletList old_list;
+  if (has_history_) old_list = list_;
+  list_.build(cells_, box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(), n,
+              settings_.skin, bin_order_, bin_start_);
+  if (has_history_) {
+    // Carry each contact's spring over to the new list, matching partners by old index.
+    std::vector<contact::TangentialCundallStrack::State> history(list_.entries());
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t oi = sort ? order[i] : i;
+      for (std::size_t e = list_.begin(i); e < list_.end(i); ++e) {
+        const std::size_t oj = sort ? order[list_.neighbor(e)] : list_.neighbor(e);
+        if (oi + 1 >= old_list.offsets().size()) continue;
+        for (std::size_t f = old_list.begin(oi); f < old_list.end(oi); ++f) {
+          if (old_list.neighbor(f) == oj) { history[e] = pair_history_[f]; break; }
+        }
+      }
+    }
+    pair_history_.swap(history);
+  }
+  x_ref_ = p_.x;
+  y_ref_ = p_.y;
+  z_ref_ = p_.z;
+  ++list_builds_;
+}
+
+template <class Law>
+void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_t first,
+                                std::size_t last, contact::OverlapStats& stats) {
+  for (std::size_t i = first; i < last; ++i) {
+    const double m = 1.0 / p_.inv_mass[i];
+    p_.fx[i] = m * settings_.gravity.x;
+    p_.fy[i] = m * settings_.gravity.y;
+    p_.fz[i] = m * settings_.gravity.z;
+    p_.tx[i] = 0.0;
+    p_.ty[i] = 0.0;
+    p_.tz[i] = 0.0;
+  }
+  const contact::KinematicsView view = law_view();
+  const contact::ForceView out{p_.fx.data(), p_.fy.data(), p_.fz.data(),
+                               p_.tx.data(), p_.ty.data(), p_.tz.data()};
+  using State = typename Law::State;
+  State* pair_history = nullptr;
+  State* wall_history = nullptr;
+  if constexpr (Law::has_history) {
+    static_assert(std::is_same_v<State, contact::TangentialCundallStrack::State>);
+    pair_history = pair_history_.data();
+    wall_history = wall_history_.data();
+  }
+  contact::pair_forces(laws.pair.data(), particle_material_count_, view, box_, list_,
+                       pair_history, settings_.timestep, first, last, out, stats);
+  boundary::wall_forces(laws.wall.data(), wall_material_count_, planes_.data(), planes_.size(), t,
+                        view, wall_history, p_.size(), settings_.timestep, first, last, out,
+                        stats);
+}
+
+template <class Law>
+void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
+  const std::size_t n = p_.size();
+  const double dt = settings_.timestep;
+  const bool verlet = settings_.scheme == integrate::Scheme::VelocityVerlet;
+  if (!forces_current_) {
+    PhaseClock clock;
+    compute_forces(laws, time(), 0, n, overlaps_);
+    clock.lap(timers_.pairs);
+    forces_current_ = true;
+  }
+  if (steps <= 0) return;
+  const int requested = settings_.threads;
+  std::vector<ThreadSlot> slots(static_cast<std::size_t>(requested));
+  const double skin2 = settings_.skin * settings_.skin;
+  const std::int64_t step0 = step_;
+  const bool thesis_first = !verlet && !thesis_started_;
+  PhaseTimers local;
+
+#pragma omp parallel num_threads(requested)
+  {
+    const int tid = omp_get_thread_num();
+    const int team = omp_get_num_threads();
+    const auto [first, last] = block(tid, team);
+    ThreadSlot& slot = slots[static_cast<std::size_t>(tid)];
+    PhaseClock clock;
+    for (std::int64_t s = 0; s < steps; ++s) {
+      integrate::KickDrift kd;
+      kd.timestep = dt;
+      kd.confine_to_floor = settings_.confine_to_floor;
+      if (verlet) {
+        kd.kick_translation = s == 0 ? 0.5 : 1.0;
+        kd.kick_rotation = kd.kick_translation;
+      } else {
+        // Eq. 3.26 started by the backward Euler step moves first with v_0 itself.
+        kd.kick_translation = (thesis_first && s == 0) ? 0.0 : 1.0;
+        kd.kick_rotation = 1.0;
+        kd.law_vx = law_vx_.data();
+        kd.law_vy = law_vy_.data();
+        kd.law_vz = law_vz_.data();
+      }
+      integrate::kick_drift(p_, kd, first, last, box_, x_ref_.data(), y_ref_.data(),
+                            z_ref_.data(), slot.moved);
+      if (tid == 0) clock.lap(local.integration);
+#pragma omp barrier
+      neighbor::DisplacementBounds all;
+      for (int t = 0; t < team; ++t) all.merge(slots[static_cast<std::size_t>(t)].moved);
+      if (all.diagonal_squared() >= skin2) {
+#pragma omp single
+        rebuild_list();
+        slot.moved.reset();
+        if (tid == 0) clock.lap(local.neighbor);
+      }
+      const double t = start_time_ + static_cast<double>(step0 + s + 1 - start_step_) * dt;
+      compute_forces(laws, t, first, last, slot.overlaps);
+      if (tid == 0) clock.lap(local.pairs);
+#pragma omp barrier
+    }
+    if (verlet) integrate::kick(p_, 0.5 * dt, 0.5 * dt, first, last);
+  }
+  for (const auto& slot : slots) overlaps_.merge(slot.overlaps);
+  timers_.integration += local.integration;
+  timers_.neighbor += local.neighbor;
+  timers_.pairs += local.pairs;
+  step_ += steps;
+  if (!verlet) thesis_started_ = true;
+}
+
+Health Simulation::advance(std::int64_t steps) {
+  std::visit([&](const auto& laws) { run_steps(laws, steps); }, laws_);
+  return check_health();
+}
+
+Health Simulation::check_health() {
+  const std::size_t n = p_.size();
+  std::ostringstream msg;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v[] = {p_.x[i], p_.y[i], p_.z[i], p_.vx[i], p_.vy[i], p_.vz[i], p_.wx[i], p_.wy[i], p_.wz[i]};
+    for (double c : v) {
+      if (!std::isfinite(c)) {
+        msg << "particle " << p_.id[i] << " has a non-finite position or velocity at t = " << time()
+            << " s";
+        health_message_ = msg.str();
+        return Health::NotFinite;
+      }
+    }
+  }
+  if (overlaps_.max_fraction > settings_.max_overlap_fraction) {
+    msg << "an overlap reached " << overlaps_.max_fraction * 100.0 << " % of a radius (limit "
+        << settings_.max_overlap_fraction * 100.0 << " %, run.max_overlap_fraction) by t = "
+        << time() << " s: the timestep is too large for these contacts";
+    health_message_ = msg.str();
+    return Health::OverlapTooLarge;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double pos[3] = {p_.x[i], p_.y[i], p_.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      if (box_.periodic[a]) continue;
+      const double r = p_.radius[i];
+      if (pos[a] < -r || pos[a] > box_.length[a] + r) {
+        msg << "particle " << p_.id[i] << " left the box through the " << "xyz"[a]
+            << (pos[a] < 0 ? " = 0" : " = l") << " side at t = " << time() << " s (" << "xyz"[a]
+            << " = " << pos[a] << " m)";
+        health_message_ = msg.str();
+        return Health::LeftBox;
+      }
+    }
+  }
+  health_message_.clear();
+  return Health::Ok;
+}
+
+Energies Simulation::energies() const {
+  Energies e;
+  const bool thesis = settings_.scheme == integrate::Scheme::Thesis;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double m = 1.0 / p_.inv_mass[i];
+    const double vx = thesis ? law_vx_[i] : p_.vx[i];
+    const double vy = thesis ? law_vy_[i] : p_.vy[i];
+    const double vz = thesis ? law_vz_[i] : p_.vz[i];
+    e.kinetic += 0.5 * m * (vx * vx + vy * vy + vz * vz);
+    e.rotational += 0.5 / p_.inv_inertia[i] * (p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i]);
+    e.potential -= m * (settings_.gravity.x * p_.x[i] + settings_.gravity.y * p_.y[i] +
+                        settings_.gravity.z * p_.z[i]);
+  }
+  return e;
+}
+
+io::Snapshot Simulation::snapshot(int tray_plane) const {
+  const std::size_t n = p_.size();
+  std::vector<std::size_t> by_id(n);
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return p_.id[a] < p_.id[b]; });
+  const bool thesis = settings_.scheme == integrate::Scheme::Thesis;
+  io::Snapshot s;
+  s.step = step_;
+  s.time = time();
+  s.box = box_;
+  if (tray_plane >= 0 && static_cast<std::size_t>(tray_plane) < planes_.size()) {
+    const auto& m = planes_[static_cast<std::size_t>(tray_plane)].motion;
+    s.tray_displacement = m.displacement(s.time);
+    s.tray_velocity = m.velocity(s.time);
+  }
+  auto take = [&](const std::vector<double>& a, std::vector<double>& out) {
+    out.resize(n);
+    for (std::size_t k = 0; k < n; ++k) out[k] = a[by_id[k]];
+  };
+  s.id.resize(n);
+  for (std::size_t k = 0; k < n; ++k) s.id[k] = p_.id[by_id[k]];
+  take(p_.radius, s.radius);
+  take(p_.x, s.x);
+  take(p_.y, s.y);
+  take(p_.z, s.z);
+  take(thesis ? law_vx_ : p_.vx, s.vx);
+  take(thesis ? law_vy_ : p_.vy, s.vy);
+  take(thesis ? law_vz_ : p_.vz, s.vz);
+  take(p_.wx, s.wx);
+  take(p_.wy, s.wy);
+  take(p_.wz, s.wz);
+  return s;
+}
+
+}  // namespace shakebox::sim

@@ -1,0 +1,132 @@
+// The soft-sphere MD of thesis 3.5.1: Simulation::advance runs the time step loop,
+// whose body reads top to bottom: kick and drift; rebuild the neighbour list if the
+// skin is used up; gravity, pair contacts, wall contacts. Threads share the particles in
+// fixed blocks inside one parallel region; each phase has a timer.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shakebox/boundary/plane.hpp"
+#include "shakebox/contact/kinematics_view.hpp"
+#include "shakebox/contact/law_choice.hpp"
+#include "shakebox/core/box.hpp"
+#include "shakebox/core/particles.hpp"
+#include "shakebox/integrate/scheme.hpp"
+#include "shakebox/io/snapshot.hpp"
+#include "shakebox/neighbor/link_cells.hpp"
+#include "shakebox/neighbor/verlet_list.hpp"
+#include "shakebox/sim/phase_timers.hpp"
+
+namespace shakebox::sim {
+
+struct Settings {
+  double timestep = 8e-6;                   // [s]
+  core::Vec3 gravity{0.0, 0.0, -10.0};      // [m/s^2]
+  integrate::Scheme scheme = integrate::Scheme::VelocityVerlet;
+  bool confine_to_floor = false;            // eq. 3.28
+  double skin = 2.5e-4;                     // Verlet skin [m]
+  int sort_every = 20;                      // spatial sort every n-th list build (0: never)
+  double max_overlap_fraction = 0.2;        // stop when an overlap exceeds this share of R
+  int threads = 1;
+};
+
+// Materials and laws: particle materials index the pair table, wall materials the
+// particle-wall table. Study switches act on the pair (particle-particle) table only.
+struct ContactSetup {
+  contact::LawSelection selection;
+  std::vector<contact::Material> particle_materials{contact::Material{}};
+  std::vector<contact::Material> wall_materials{contact::Material{}};
+  bool particle_friction = true;     // mu_pp (thesis 3.5.4 "influence of the friction")
+  bool particle_dissipation = true;  // A_pp ("influence of the dissipation")
+  bool rolling_friction = true;      // mu_r on every contact
+};
+
+enum class Health { Ok, OverlapTooLarge, LeftBox, NotFinite };
+
+struct Energies {
+  double kinetic = 0.0;     // translational, sum m v^2 / 2 [J]
+  double rotational = 0.0;  // sum I w^2 / 2 [J]
+  double potential = 0.0;   // -sum m g . r [J]
+};
+
+class Simulation {
+ public:
+  Simulation(core::Particles particles, const core::Box& box, std::vector<boundary::Plane> planes,
+             const ContactSetup& contacts, const Settings& settings, double start_time = 0.0,
+             std::int64_t start_step = 0);
+
+  // Advances by `steps` time steps; returns the health of the state afterwards. Velocities
+  // are synchronous with positions on return.
+  Health advance(std::int64_t steps);
+
+  [[nodiscard]] double time() const noexcept { return start_time_ + static_cast<double>(step_ - start_step_) * settings_.timestep; }
+  [[nodiscard]] std::int64_t step() const noexcept { return step_; }
+  [[nodiscard]] const core::Particles& particles() const noexcept { return p_; }
+  [[nodiscard]] const core::Box& box() const noexcept { return box_; }
+  [[nodiscard]] const Settings& settings() const noexcept { return settings_; }
+  [[nodiscard]] const std::vector<boundary::Plane>& planes() const noexcept { return planes_; }
+  [[nodiscard]] const PhaseTimers& timers() const noexcept { return timers_; }
+  [[nodiscard]] const contact::OverlapStats& overlaps() const noexcept { return overlaps_; }
+  [[nodiscard]] const std::string& health_message() const noexcept { return health_message_; }
+  [[nodiscard]] std::int64_t list_builds() const noexcept { return list_builds_; }
+  [[nodiscard]] std::size_t list_entries() const noexcept { return list_.entries(); }
+
+  [[nodiscard]] Energies energies() const;
+  // The state in id order, with the tray displacement of plane `tray_plane` (if any).
+  [[nodiscard]] io::Snapshot snapshot(int tray_plane = 0) const;
+
+ private:
+  template <class Law>
+  struct LawTables {
+    std::vector<Law> pair;  // [mi * particle materials + mj]
+    std::vector<Law> wall;  // [mi * wall materials + wm]
+  };
+  using AnyTables = std::variant<
+      LawTables<std::variant_alternative_t<0, contact::AnyLaw>>, LawTables<std::variant_alternative_t<1, contact::AnyLaw>>,
+      LawTables<std::variant_alternative_t<2, contact::AnyLaw>>, LawTables<std::variant_alternative_t<3, contact::AnyLaw>>,
+      LawTables<std::variant_alternative_t<4, contact::AnyLaw>>, LawTables<std::variant_alternative_t<5, contact::AnyLaw>>,
+      LawTables<std::variant_alternative_t<6, contact::AnyLaw>>, LawTables<std::variant_alternative_t<7, contact::AnyLaw>>,
+      LawTables<std::variant_alternative_t<8, contact::AnyLaw>>, LawTables<std::variant_alternative_t<9, contact::AnyLaw>>,
+      LawTables<std::variant_alternative_t<10, contact::AnyLaw>>, LawTables<std::variant_alternative_t<11, contact::AnyLaw>>>;
+
+  template <class Law>
+  void run_steps(const LawTables<Law>& laws, std::int64_t steps);
+  template <class Law>
+  void compute_forces(const LawTables<Law>& laws, double t, std::size_t first, std::size_t last,
+                      contact::OverlapStats& stats);
+  void rebuild_list();
+  Health check_health();
+  [[nodiscard]] contact::KinematicsView law_view() const noexcept;
+  [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;
+
+  core::Particles p_;
+  core::Box box_;
+  std::vector<boundary::Plane> planes_;
+  Settings settings_;
+  std::size_t particle_material_count_ = 1;
+  std::size_t wall_material_count_ = 1;
+  AnyTables laws_;
+  bool has_history_ = false;
+
+  neighbor::LinkCells cells_;
+  neighbor::VerletList list_;
+  std::vector<std::size_t> bin_order_, bin_start_;
+  std::vector<double> x_ref_, y_ref_, z_ref_;
+  std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
+  std::vector<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
+  std::int64_t list_builds_ = 0;
+
+  double start_time_ = 0.0;
+  std::int64_t start_step_ = 0;
+  std::int64_t step_ = 0;
+  bool forces_current_ = false;  // forces belong to the current positions
+  bool thesis_started_ = false;
+  contact::OverlapStats overlaps_;
+  PhaseTimers timers_;
+  std::string health_message_;
+};
+
+}  // namespace shakebox::sim

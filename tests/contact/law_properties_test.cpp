@@ -1,0 +1,105 @@
+// Properties every contact law must obey, run over each composition the engine offers:
+// no force without overlap, Newton's third law, damping only removes energy, Coulomb's
+// bound |F_t| <= mu F_n (STYLE.md: one typed suite for all laws).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shakebox/contact/law_choice.hpp"
+
+using namespace shakebox::contact;
+using shakebox::core::Vec3;
+
+namespace {
+
+ContactParameters test_parameters() {
+  ContactParameters p;
+  p.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
+  p.dissipation = 8.5e-6;
+  p.friction = 0.7;
+  p.tangential_damping = 0.007;
+  p.tangential_stiffness = 500.0;
+  p.rolling_friction = 8.5e-6;
+  p.normal_stiffness = 100.0;
+  p.normal_damping = 1e-3;
+  return p;
+}
+
+template <class Law>
+class LawProperties : public ::testing::Test {
+ protected:
+  Law law = law_from_parameters<Law>(LawSelection{}, test_parameters());
+};
+
+using Laws = ::testing::Types<
+    ContactLaw<NormalHertz, TangentialNone, RollingNone>,
+    ContactLaw<NormalHertz, TangentialHaffWerner, RollingBrilliantovPoschel>,
+    ContactLaw<NormalHertz, TangentialCundallStrack, RollingBrilliantovPoschel>,
+    ContactLaw<NormalLinearDashpot, TangentialHaffWerner, RollingNone>,
+    ContactLaw<NormalLinearDashpot, TangentialCundallStrack, RollingBrilliantovPoschel>>;
+TYPED_TEST_SUITE(LawProperties, Laws);
+
+ContactGeometry sample_pair(double overlap, const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
+                            bool swap = false) {
+  const double ri = 4e-4, rj = 3e-4;
+  const Vec3 axis = Vec3{0.3, -0.2, 0.9} * (1.0 / std::sqrt(0.09 + 0.04 + 0.81));
+  const double distance = ri + rj - overlap;
+  if (!swap) return pair_geometry(axis * distance, distance, ri, rj, vi, vj, wi, wj, 1e-6);
+  return pair_geometry(axis * (-distance), distance, rj, ri, vj, vi, wj, wi, 1e-6);
+}
+
+}  // namespace
+
+TYPED_TEST(LawProperties, NoForceWithoutOverlap) {
+  typename TypeParam::State s{};
+  const auto g = sample_pair(0.0, {0.1, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0});
+  const auto c = this->law.evaluate(g, s);
+  EXPECT_EQ(c.normal_force, 0.0);
+}
+
+TYPED_TEST(LawProperties, ForcesObeyNewtonsThirdLaw) {
+  typename TypeParam::State si{}, sj{};
+  const Vec3 vi{0.02, -0.01, -0.05}, vj{-0.01, 0.03, 0.01}, wi{10, 5, -3}, wj{-4, 2, 8};
+  const auto gi = sample_pair(2e-6, vi, vj, wi, wj);
+  const auto gj = sample_pair(2e-6, vi, vj, wi, wj, true);
+  const auto ci = this->law.evaluate(gi, si);
+  const auto cj = this->law.evaluate(gj, sj);
+  const double scale = std::fabs(ci.normal_force);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_NEAR(ci.force.x + cj.force.x, 0.0, 1e-12 * scale);
+  EXPECT_NEAR(ci.force.y + cj.force.y, 0.0, 1e-12 * scale);
+  EXPECT_NEAR(ci.force.z + cj.force.z, 0.0, 1e-12 * scale);
+}
+
+TYPED_TEST(LawProperties, CoulombBoundHolds) {
+  const double mu = test_parameters().friction;
+  for (double speed : {1e-5, 1e-3, 0.1, 10.0}) {
+    typename TypeParam::State s{};
+    const auto g = sample_pair(1e-6, {speed, speed, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0});
+    const auto c = this->law.evaluate(g, s);
+    const Vec3 ft = c.force - g.normal * dot(c.force, g.normal);
+    EXPECT_LE(norm(ft), mu * c.normal_force * (1.0 + 1e-12) + 1e-300) << "speed " << speed;
+  }
+}
+
+TYPED_TEST(LawProperties, DampingOnlyRemovesEnergy) {
+  // The normal force while approaching exceeds the elastic one and is lower while
+  // separating: the dissipative part always opposes the relative normal motion.
+  typename TypeParam::State s1{}, s2{}, s0{};
+  const double v = 0.05;
+  const auto approaching = sample_pair(2e-6, {0, 0, 0}, {0, 0, 0}, {}, {});
+  auto ga = approaching;
+  ga.overlap_rate = v;
+  auto gs = approaching;
+  gs.overlap_rate = -v;
+  const double f0 = this->law.evaluate(approaching, s0).normal_force;
+  EXPECT_GE(this->law.evaluate(ga, s1).normal_force, f0);
+  EXPECT_LE(this->law.evaluate(gs, s2).normal_force, f0);
+}
+
+TYPED_TEST(LawProperties, NeverAttractive) {
+  typename TypeParam::State s{};
+  auto g = sample_pair(1e-9, {}, {}, {}, {});
+  g.overlap_rate = -1e3;  // separating fast: the dashpot alone would pull
+  EXPECT_EQ(this->law.evaluate(g, s).normal_force, 0.0);
+}

@@ -1,0 +1,96 @@
+// Config parsing: thesis defaults, overrides, and refusals that name the key and line.
+#include "shakebox/io/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "shakebox/core/input_error.hpp"
+
+using namespace shakebox;
+
+namespace {
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    (void)io::parse_config(text, "test.toml", overrides);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Config, DefaultsAreTheThesisTables) {
+  const auto c = io::parse_config("", "empty.toml");
+  EXPECT_EQ(c.system.particles, 4000);
+  EXPECT_DOUBLE_EQ(c.system.box[0], 0.4);
+  EXPECT_TRUE(c.system.periodic[0]);
+  EXPECT_FALSE(c.system.periodic[1]);
+  EXPECT_DOUBLE_EQ(c.material.youngs_modulus, 1e6);
+  EXPECT_DOUBLE_EQ(c.material.dissipation, 8.5e-6);
+  EXPECT_DOUBLE_EQ(c.material.friction, 0.7);
+  EXPECT_DOUBLE_EQ(c.material.tangential_damping, 0.007);
+  EXPECT_DOUBLE_EQ(c.material.rolling_friction, 8.5e-6);
+  EXPECT_DOUBLE_EQ(c.walls.friction, 0.7);
+  EXPECT_DOUBLE_EQ(c.shaking.angular_frequency, 20.0);
+  EXPECT_DOUBLE_EQ(c.run.timestep, 8e-6);
+  EXPECT_DOUBLE_EQ(c.contact.dissipation_factor, 1.0);
+}
+
+TEST(Config, FrequencyInHertzBecomesAngular) {
+  const auto c = io::parse_config("[shaking]\nfrequency = 3.0\n", "t");
+  EXPECT_DOUBLE_EQ(c.shaking.angular_frequency, 6.0 * std::numbers::pi);
+}
+
+TEST(Config, BothFrequenciesAreRefused) {
+  const auto e = error_of("[shaking]\nfrequency = 3.0\nangular_frequency = 20.0\n");
+  EXPECT_NE(e.find("shaking.frequency"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+}
+
+TEST(Config, UnknownKeyNamesKeyAndLine) {
+  const auto e = error_of("[system]\nparticles = 10\npartcles = 3\n");
+  EXPECT_NE(e.find("system.partcles"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.toml:3"), std::string::npos) << e;
+  EXPECT_NE(error_of("[sytem]\nparticles = 1\n").find("sytem"), std::string::npos);
+}
+
+TEST(Config, WrongTypeNamesKey) {
+  const auto e = error_of("[run]\ntimestep = \"small\"\n");
+  EXPECT_NE(e.find("run.timestep"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+}
+
+TEST(Config, ImpossibleValuesAreRefused) {
+  EXPECT_NE(error_of("[system]\nradius_min = -0.001\n").find("system.radius_min"), std::string::npos);
+  EXPECT_NE(error_of("[system]\nradius_min = 0.001\nradius_max = 0.0005\n").find("radius_min"), std::string::npos);
+  EXPECT_NE(error_of("[run]\ntimestep = 0.0\n").find("run.timestep"), std::string::npos);
+  EXPECT_NE(error_of("[run]\nintegrator = \"rk4\"\n").find("velocity-verlet"), std::string::npos);
+  EXPECT_NE(error_of("[system]\nperiodic = [\"z\"]\n").find("system.periodic"), std::string::npos);
+  EXPECT_NE(error_of("[material]\npoisson_ratio = 0.7\n").find("poisson_ratio"), std::string::npos);
+}
+
+TEST(Config, OverridesApplyAndAreNamedInErrors) {
+  const auto c = io::parse_config("", "t", {"material.friction=0", "system.periodic=[\"x\",\"y\"]"});
+  EXPECT_DOUBLE_EQ(c.material.friction, 0.0);
+  EXPECT_DOUBLE_EQ(c.walls.friction, 0.7);  // walls keep their own
+  EXPECT_TRUE(c.system.periodic[1]);
+  const auto e = error_of("", {"material.frcition=0"});
+  EXPECT_NE(e.find("--set material.frcition=0"), std::string::npos) << e;
+  EXPECT_NE(error_of("", {"nodot=1"}).find("section.key"), std::string::npos);
+}
+
+TEST(Config, ResolvedTomlReadsBackToTheSameConfig) {
+  const auto a = io::parse_config("[shaking]\nfrequency = 3.0\n[[particle]]\nposition = [0.1, 0.01, 0.0005]\n",
+                                  "t", {"run.integrator=thesis", "material.dissipation=1.5e-5"});
+  const auto b = io::parse_config(io::resolved_toml(a), "resolved");
+  EXPECT_EQ(io::resolved_toml(a), io::resolved_toml(b));
+  EXPECT_EQ(b.run.integrator, integrate::Scheme::Thesis);
+  EXPECT_EQ(b.particle.size(), 1u);
+}
+
+TEST(Config, SyntaxErrorNamesTheLine) {
+  const auto e = error_of("[run]\nduration = = 3\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+}

@@ -1,0 +1,319 @@
+// H5MD snapshots: a written frame reads back bit for bit, the file has the H5MD 1.1 layout
+// other tools (h5py, VMD, MDAnalysis) look for, and every kind of bad file is refused with
+// a SnapshotError that names it, without leaking HDF5 handles or printing to stderr.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "shakebox/io/snapshot.hpp"
+
+namespace fs = std::filesystem;
+using shakebox::io::read_h5md;
+using shakebox::io::Snapshot;
+using shakebox::io::SnapshotError;
+using shakebox::io::write_h5md;
+
+namespace {
+
+Snapshot random_snapshot(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
+  Snapshot s;
+  s.step = 123456789012LL;
+  s.time = 0.1 + unit(rng);
+  s.box.length = {0.4 * unit(rng), 0.02 * unit(rng), 0.1 * unit(rng)};
+  s.box.periodic = {true, false, true};
+  s.tray_displacement = 1e-3 * signed_unit(rng);
+  s.tray_velocity = 0.1 * signed_unit(rng);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.id.push_back(static_cast<std::int64_t>((i * 7919) % n) + (std::int64_t{1} << 40));
+    s.radius.push_back(1e-3 * (1.0 + unit(rng)));
+    for (auto* v : {&s.x, &s.y, &s.z}) v->push_back(0.4 * unit(rng));
+    for (auto* v : {&s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz}) v->push_back(signed_unit(rng));
+  }
+  if (n >= 4) {  // values a decimal or float detour would lose
+    s.vx[0] = -0.0;
+    s.vy[1] = std::numeric_limits<double>::denorm_min();
+    s.wz[2] = std::numeric_limits<double>::max();
+    s.wx[3] = std::numeric_limits<double>::quiet_NaN();
+  }
+  return s;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  // memcmp must not see the null data() of an empty vector.
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void expect_identical(const Snapshot& a, const Snapshot& b) {
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(std::memcmp(&a.time, &b.time, sizeof(double)), 0);
+  EXPECT_EQ(a.box.length, b.box.length);
+  EXPECT_EQ(a.box.periodic, b.box.periodic);
+  EXPECT_EQ(std::memcmp(&a.tray_displacement, &b.tray_displacement, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.tray_velocity, &b.tray_velocity, sizeof(double)), 0);
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_TRUE(same_bits(a.radius, b.radius));
+  EXPECT_TRUE(same_bits(a.x, b.x));
+  EXPECT_TRUE(same_bits(a.y, b.y));
+  EXPECT_TRUE(same_bits(a.z, b.z));
+  EXPECT_TRUE(same_bits(a.vx, b.vx));
+  EXPECT_TRUE(same_bits(a.vy, b.vy));
+  EXPECT_TRUE(same_bits(a.vz, b.vz));
+  EXPECT_TRUE(same_bits(a.wx, b.wx));
+  EXPECT_TRUE(same_bits(a.wy, b.wy));
+  EXPECT_TRUE(same_bits(a.wz, b.wz));
+}
+
+// Every identifier the library handed out must be closed again, on success and failure.
+ssize_t open_hdf5_objects() { return H5Fget_obj_count(static_cast<hid_t>(H5F_OBJ_ALL), H5F_OBJ_ALL); }
+
+class H5md : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("shakebox_h5md_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    EXPECT_EQ(open_hdf5_objects(), 0);
+    fs::remove_all(dir_);
+  }
+  // Expects read_h5md(file) to throw a SnapshotError whose message names the file.
+  static void expect_refused(const fs::path& file) {
+    try {
+      (void)read_h5md(file);
+      ADD_FAILURE() << "read_h5md accepted " << file;
+    } catch (const SnapshotError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+      EXPECT_EQ(e.file(), file);
+    }
+  }
+  fs::path dir_;
+};
+
+// ---- C API helpers for inspecting and damaging files ----
+
+struct H5Id {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~H5Id() { if (id >= 0) close(id); }
+};
+
+std::vector<hsize_t> dataset_dims(hid_t file, const char* path, H5T_class_t* type_class = nullptr,
+                                  std::size_t* type_size = nullptr) {
+  H5Id dataset{H5Dopen2(file, path, H5P_DEFAULT), H5Dclose};
+  if (dataset.id < 0) return {};
+  H5Id type{H5Dget_type(dataset.id), H5Tclose};
+  if (type_class) *type_class = H5Tget_class(type.id);
+  if (type_size) *type_size = H5Tget_size(type.id);
+  H5Id space{H5Dget_space(dataset.id), H5Sclose};
+  std::vector<hsize_t> dims(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space.id)));
+  H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+  return dims;
+}
+
+std::vector<std::string> string_attribute(hid_t file, const char* object, const char* name) {
+  H5Id attribute{H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (attribute.id < 0) return {};
+  H5Id type{H5Aget_type(attribute.id), H5Tclose};
+  H5Id space{H5Aget_space(attribute.id), H5Sclose};
+  EXPECT_EQ(H5Tget_class(type.id), H5T_STRING);
+  EXPECT_EQ(H5Tis_variable_str(type.id), 0) << object << " " << name << " should be fixed-length";
+  const std::size_t width = H5Tget_size(type.id);
+  const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+  std::vector<char> buffer(width * count);
+  H5Aread(attribute.id, type.id, buffer.data());
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < count; ++k) out.emplace_back(buffer.data() + k * width, strnlen(buffer.data() + k * width, width));
+  return out;
+}
+
+std::vector<int> int_attribute(hid_t file, const char* object, const char* name) {
+  H5Id attribute{H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  if (attribute.id < 0) return {};
+  H5Id type{H5Aget_type(attribute.id), H5Tclose};
+  EXPECT_EQ(H5Tget_class(type.id), H5T_INTEGER);
+  H5Id space{H5Aget_space(attribute.id), H5Sclose};
+  std::vector<int> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id)));
+  H5Aread(attribute.id, H5T_NATIVE_INT, out.data());
+  return out;
+}
+
+}  // namespace
+
+TEST_F(H5md, RoundTripIsBitForBit) {
+  const auto file = dir_ / "frame.h5";
+  const Snapshot written = random_snapshot(50, 1);
+  write_h5md(file, written);
+  expect_identical(read_h5md(file), written);
+}
+
+TEST_F(H5md, RoundTripKeepsEveryBoundaryCombination) {
+  const auto file = dir_ / "frame.h5";
+  Snapshot written = random_snapshot(5, 2);
+  for (int mask = 0; mask < 8; ++mask) {
+    written.box.periodic = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+    write_h5md(file, written);  // also overwrites the previous file
+    EXPECT_EQ(read_h5md(file).box.periodic, written.box.periodic) << "mask " << mask;
+  }
+}
+
+TEST_F(H5md, RoundTripOfEmptySnapshot) {
+  const auto file = dir_ / "empty.h5";
+  const Snapshot written = random_snapshot(0, 3);
+  write_h5md(file, written);
+  const Snapshot read = read_h5md(file);
+  EXPECT_EQ(read.size(), 0u);
+  expect_identical(read, written);
+}
+
+TEST_F(H5md, WriteLeavesOnlyTheTargetFile) {
+  write_h5md(dir_ / "frame.h5", random_snapshot(10, 4));
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(dir_)) entries.push_back(e.path().filename());
+  EXPECT_EQ(entries, std::vector<fs::path>{"frame.h5"});
+}
+
+TEST_F(H5md, WriteRefusesArraysOfDifferentLength) {
+  Snapshot s = random_snapshot(10, 5);
+  s.wz.pop_back();
+  EXPECT_THROW(write_h5md(dir_ / "frame.h5", s), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir_ / "frame.h5"));
+}
+
+TEST_F(H5md, FileHasTheH5mdLayout) {
+  const auto file = dir_ / "frame.h5";
+  const std::size_t n = 50;
+  write_h5md(file, random_snapshot(n, 6));
+  H5Id h5{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  ASSERT_GE(h5.id, 0);
+
+  EXPECT_EQ(int_attribute(h5.id, "/h5md", "version"), (std::vector<int>{1, 1}));
+  EXPECT_EQ(string_attribute(h5.id, "/h5md/author", "name"), std::vector<std::string>{"shakebox"});
+  EXPECT_EQ(string_attribute(h5.id, "/h5md/creator", "name"), std::vector<std::string>{"shakebox"});
+  EXPECT_EQ(string_attribute(h5.id, "/h5md/creator", "version"), std::vector<std::string>{SHAKEBOX_VERSION});
+
+  EXPECT_EQ(int_attribute(h5.id, "/particles/all/box", "dimension"), std::vector<int>{3});
+  EXPECT_EQ(string_attribute(h5.id, "/particles/all/box", "boundary"),
+            (std::vector<std::string>{"periodic", "none", "periodic"}));
+  H5T_class_t type_class = H5T_NO_CLASS;
+  std::size_t type_size = 0;
+  EXPECT_EQ(dataset_dims(h5.id, "/particles/all/box/edges", &type_class), std::vector<hsize_t>{3});
+  EXPECT_EQ(type_class, H5T_FLOAT);
+
+  const std::vector<std::pair<std::string, std::vector<hsize_t>>> elements{
+      {"/particles/all/position", {1, n, 3}},
+      {"/particles/all/velocity", {1, n, 3}},
+      {"/particles/all/angular_velocity", {1, n, 3}},
+      {"/particles/all/id", {1, n}},
+      {"/observables/tray_displacement", {1}},
+      {"/observables/tray_velocity", {1}}};
+  for (const auto& [path, value_dims] : elements) {
+    SCOPED_TRACE(path);
+    EXPECT_EQ(dataset_dims(h5.id, (path + "/step").c_str(), &type_class, &type_size), std::vector<hsize_t>{1});
+    EXPECT_EQ(type_class, H5T_INTEGER);
+    EXPECT_EQ(type_size, 8u);
+    EXPECT_EQ(dataset_dims(h5.id, (path + "/time").c_str(), &type_class, &type_size), std::vector<hsize_t>{1});
+    EXPECT_EQ(type_class, H5T_FLOAT);
+    EXPECT_EQ(type_size, 8u);
+    EXPECT_EQ(dataset_dims(h5.id, (path + "/value").c_str(), &type_class, &type_size), value_dims);
+    EXPECT_EQ(type_class, path == "/particles/all/id" ? H5T_INTEGER : H5T_FLOAT);
+    EXPECT_EQ(type_size, 8u);
+  }
+  EXPECT_EQ(dataset_dims(h5.id, "/particles/all/radius", &type_class, &type_size), std::vector<hsize_t>{n});
+  EXPECT_EQ(type_class, H5T_FLOAT);
+  EXPECT_EQ(type_size, 8u);
+}
+
+TEST_F(H5md, MissingFileIsRefused) { expect_refused(dir_ / "no_such_frame.h5"); }
+
+TEST_F(H5md, GarbageFileIsRefused) {
+  const auto file = dir_ / "garbage.h5";
+  std::ofstream(file) << "this is not an HDF5 file, just some text long enough to look like one\n";
+  expect_refused(file);
+}
+
+TEST_F(H5md, TruncatedFileIsRefused) {
+  const auto file = dir_ / "truncated.h5";
+  write_h5md(file, random_snapshot(50, 7));
+  fs::resize_file(file, fs::file_size(file) / 2);
+  expect_refused(file);
+}
+
+TEST_F(H5md, HdfFileWithoutParticlesIsRefused) {
+  const auto file = dir_ / "no_particles.h5";
+  {
+    H5Id h5{H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(h5.id, 0);
+    H5Id group{H5Gcreate2(h5.id, "h5md", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+  }
+  expect_refused(file);
+}
+
+TEST_F(H5md, InconsistentParticleCountIsRefused) {
+  const auto file = dir_ / "inconsistent.h5";
+  write_h5md(file, random_snapshot(50, 8));
+  {  // replace the 50 radii by 49
+    H5Id h5{H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(h5.id, 0);
+    ASSERT_GE(H5Ldelete(h5.id, "/particles/all/radius", H5P_DEFAULT), 0);
+    const hsize_t dims[1] = {49};
+    H5Id space{H5Screate_simple(1, dims, nullptr), H5Sclose};
+    H5Id dataset{H5Dcreate2(h5.id, "/particles/all/radius", H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT,
+                            H5P_DEFAULT),
+                 H5Dclose};
+    const std::vector<double> radius(49, 1e-3);
+    ASSERT_GE(H5Dwrite(dataset.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, radius.data()), 0);
+  }
+  expect_refused(file);
+}
+
+TEST_F(H5md, DirectoryIsRefused) { expect_refused(dir_); }
+
+TEST_F(H5md, ReadsVariableLengthBoundaryStrings) {
+  const auto file = dir_ / "vlen.h5";
+  Snapshot written = random_snapshot(5, 9);
+  written.box.periodic = {false, true, false};
+  write_h5md(file, written);
+  {  // rewrite boundary the way h5py does by default
+    H5Id h5{H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    ASSERT_GE(h5.id, 0);
+    H5Id box{H5Gopen2(h5.id, "/particles/all/box", H5P_DEFAULT), H5Gclose};
+    ASSERT_GE(H5Adelete(box.id, "boundary"), 0);
+    H5Id type{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(type.id, H5T_VARIABLE);
+    const hsize_t dims[1] = {3};
+    H5Id space{H5Screate_simple(1, dims, nullptr), H5Sclose};
+    H5Id attribute{H5Acreate2(box.id, "boundary", type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+    const char* values[3] = {"none", "periodic", "none"};
+    ASSERT_GE(H5Awrite(attribute.id, type.id, values), 0);
+  }
+  expect_identical(read_h5md(file), written);
+}
+
+TEST_F(H5md, FailedReadRestoresHdf5ErrorPrinting) {
+  H5E_auto2_t before = nullptr;
+  void* before_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &before, &before_data);
+  expect_refused(dir_ / "no_such_frame.h5");
+  const auto file = dir_ / "garbage.h5";
+  std::ofstream(file) << "garbage";
+  expect_refused(file);
+  H5E_auto2_t after = nullptr;
+  void* after_data = nullptr;
+  H5Eget_auto2(H5E_DEFAULT, &after, &after_data);
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(after_data, before_data);
+}

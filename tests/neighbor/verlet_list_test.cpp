@@ -1,0 +1,85 @@
+// Link cells + Verlet list against brute force in random periodic boxes: every pair
+// within R_i + R_j + skin is listed, for both partners, and nothing else.
+#include "shakebox/neighbor/verlet_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "shakebox/core/rng.hpp"
+
+using namespace shakebox;
+
+namespace {
+void check_against_brute_force(const core::Box& box, std::size_t n, std::uint64_t seed, double skin) {
+  core::Rng rng(seed);
+  std::vector<double> x(n), y(n), z(n), r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = rng.uniform(0, box.length[0]);
+    y[i] = rng.uniform(0, box.length[1]);
+    z[i] = rng.uniform(0, box.length[2]);
+    r[i] = rng.uniform(2.5e-4, 5e-4);
+  }
+  neighbor::LinkCells cells(box, 2 * 5e-4 + skin);
+  std::vector<std::size_t> order, start;
+  cells.bin(x.data(), y.data(), z.data(), n, order, start);
+  neighbor::VerletList list;
+  list.build(cells, box, x.data(), y.data(), z.data(), r.data(), n, skin, order, start);
+  std::size_t expected_entries = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::set<std::size_t> listed;
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      EXPECT_TRUE(listed.insert(list.neighbor(e)).second) << "duplicate partner";
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const double dx = box.minimum_image(x[i] - x[j], 0);
+      const double dy = box.minimum_image(y[i] - y[j], 1);
+      const double dz = box.minimum_image(z[i] - z[j], 2);
+      const double range = r[i] + r[j] + skin;
+      const bool near = dx * dx + dy * dy + dz * dz < range * range;
+      EXPECT_EQ(near, listed.count(j) == 1) << "pair " << i << " " << j;
+      expected_entries += near;
+    }
+  }
+  EXPECT_EQ(list.entries(), expected_entries);
+}
+}  // namespace
+
+TEST(VerletList, MatchesBruteForceInPeriodicX) {
+  core::Box box;
+  box.length = {0.02, 0.008, 0.004};
+  box.periodic = {true, false, false};
+  check_against_brute_force(box, 600, 3, 2e-4);
+}
+
+TEST(VerletList, MatchesBruteForceFullyPeriodic) {
+  core::Box box;
+  box.length = {0.01, 0.01, 0.006};
+  box.periodic = {true, true, true};
+  check_against_brute_force(box, 800, 11, 1e-4);
+}
+
+TEST(VerletList, MatchesBruteForceWithFewCellsAlongAPeriodicAxis) {
+  // Two cells across y: the same neighbour cell is reached both ways and must count once.
+  core::Box box;
+  box.length = {0.01, 0.0025, 0.004};
+  box.periodic = {true, true, false};
+  check_against_brute_force(box, 200, 5, 2e-4);
+}
+
+TEST(DisplacementBounds, UniformShiftNeedsNoRebuild) {
+  neighbor::DisplacementBounds b;
+  for (int i = 0; i < 10; ++i) b.include(0.003, -0.001, 0.0);
+  EXPECT_EQ(b.diagonal_squared(), 0.0);
+}
+
+TEST(DisplacementBounds, RelativeDisplacementsSpanTheBox) {
+  neighbor::DisplacementBounds a, b;
+  a.include(0.001, 0.0, 0.0);
+  b.include(-0.002, 0.0, 0.0004);
+  a.merge(b);
+  EXPECT_DOUBLE_EQ(a.diagonal_squared(), 0.003 * 0.003 + 0.0004 * 0.0004);
+  neighbor::DisplacementBounds empty;
+  EXPECT_EQ(empty.diagonal_squared(), 0.0);
+}

@@ -1,0 +1,72 @@
+// Same config and seed: bit-identical results, run after run and for any thread count
+// (full neighbour lists, fixed summation order, chunking by step number only).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "shakebox/io/config.hpp"
+#include "shakebox/scenario/sample_preparation.hpp"
+#include "shakebox/scenario/shaken_tray.hpp"
+
+using namespace shakebox;
+
+namespace {
+const char* kTiny = R"(
+[system]
+particles = 300
+box = [0.03, 0.012, 0.03]
+periodic = ["x"]
+seed = 5
+[shaking]
+amplitude = 0.025
+angular_frequency = 30.0
+[prepare]
+settling_time = 0.01
+[neighbor]
+sort_every = 1
+skin = 2.0e-5
+)";
+
+io::Snapshot run(int threads, const std::string& tangential = "haff-werner") {
+  std::vector<std::string> overrides{"contact.tangential=" + tangential};
+  if (tangential == "cundall-strack") {
+    // Springs hold spheres on a gently shaken floor; shake hard enough that they slip.
+    overrides.push_back("material.tangential_stiffness=50.0");
+    overrides.push_back("walls.tangential_stiffness=50.0");
+    overrides.push_back("shaking.angular_frequency=90.0");
+  }
+  const auto c = io::parse_config(kTiny, "tiny", overrides);
+  const auto sample = scenario::prepare_sample(c, threads);
+  sim::Simulation sim(scenario::particles_from_snapshot(sample, c.material.density), scenario::tray_box(c),
+                      scenario::tray_planes(c), scenario::tray_contacts(c), scenario::tray_settings(c, threads));
+  EXPECT_EQ(sim.advance(1500), sim::Health::Ok);
+  EXPECT_EQ(sim.advance(1000), sim::Health::Ok);
+  EXPECT_GT(sim.list_builds(), 2);
+  return sim.snapshot();
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void expect_identical(const io::Snapshot& a, const io::Snapshot& b) {
+  EXPECT_TRUE(same_bits(a.x, b.x));
+  EXPECT_TRUE(same_bits(a.y, b.y));
+  EXPECT_TRUE(same_bits(a.z, b.z));
+  EXPECT_TRUE(same_bits(a.vx, b.vx));
+  EXPECT_TRUE(same_bits(a.wz, b.wz));
+  EXPECT_EQ(a.id, b.id);
+}
+}  // namespace
+
+TEST(Determinism, RepeatedRunsAreBitIdentical) { expect_identical(run(1), run(1)); }
+
+TEST(Determinism, ThreadCountDoesNotChangeABit) {
+  const auto one = run(1);
+  expect_identical(one, run(2));
+  expect_identical(one, run(3));
+}
+
+TEST(Determinism, ContactHistorySurvivesSortsForAnyThreadCount) {
+  expect_identical(run(1, "cundall-strack"), run(2, "cundall-strack"));
+}
