@@ -16,6 +16,8 @@ endif()
 # No -ffast-math: NaN detection and bit-identical results depend on IEEE semantics.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without errno: the same IEEE results, and loops with square roots can vectorise.
+add_compile_options(-fno-math-errno)
 if(SHAKEBOX_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -156,7 +156,7 @@ TEST(Json, BadInputThrowsWithOffset) {
 // from_chars accepts "nan"/"inf", std::stoul accepts "\u00zz" and throws
 // std::invalid_argument (not runtime_error) on "\uzzzz", and a surrogate pair
 // becomes two 3-byte sequences instead of one 4-byte UTF-8 character.
-TEST(Json, DISABLED_RejectsNonJsonNumbersAndBadUnicodeEscapes) {
+TEST(Json, RejectsNonJsonNumbersAndBadUnicodeEscapes) {
   for (const char* text : {"nan", "inf", "-infinity", "\"\\u00zz\"", "\"\\uzzzz\""}) {
     SCOPED_TRACE(text);
     EXPECT_THROW((void)Json::parse(text), std::runtime_error);

@@ -16,6 +16,9 @@ struct Plane {
   Vec3 normal;        // unit, pointing into the box
   Motion motion;
   std::int32_t material = 0;  // index into the wall materials
+  // Nearly every particle touches it at every step (the floor under a monolayer): its
+  // contacts are evaluated without a branch, in a loop the compiler vectorises.
+  bool mostly_in_contact = false;
 
   [[nodiscard]] Vec3 origin_at(double t) const noexcept {
     return origin + motion.direction * motion.displacement(t);

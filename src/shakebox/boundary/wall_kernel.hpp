@@ -14,14 +14,85 @@ namespace shakebox::boundary {
 
 // laws[material * wall_material_count + plane.material]; history: one slot per particle
 // per plane, plane-major (history[w * n + i]), used only by laws with history.
+// The branch-free loop itself. Scalars and restrict-qualified parameters: GCC honours
+// restrict on parameters, and aggregates whose address is taken would stay in memory;
+// either would keep the loop from vectorising.
 template <class Law>
-void wall_forces(const Law* laws, std::size_t wall_material_count, const Plane* planes,
+[[gnu::noinline]] void dense_wall_loop(const Law law, double ox, double oy, double oz, double nx,
+                                       double ny, double nz, double ux, double uy, double uz,
+                                       double timestep, const double* __restrict x,
+                                       const double* __restrict y, const double* __restrict z,
+                                       const double* __restrict vx, const double* __restrict vy,
+                                       const double* __restrict vz, const double* __restrict wx,
+                                       const double* __restrict wy, const double* __restrict wz,
+                                       const double* __restrict radius, double* __restrict fx,
+                                       double* __restrict fy, double* __restrict fz,
+                                       double* __restrict tx, double* __restrict ty,
+                                       double* __restrict tz, std::size_t first,
+                                       std::size_t last) noexcept {
+  for (std::size_t i = first; i < last; ++i) {
+    const double height = (x[i] - ox) * nx + (y[i] - oy) * ny + (z[i] - oz) * nz;
+    const double r = radius[i];
+    const double touching = height < r ? 1.0 : 0.0;
+    const contact::ContactGeometry g = contact::wall_geometry(
+        {nx, ny, nz}, height < r ? height : r, r, {vx[i], vy[i], vz[i]}, {wx[i], wy[i], wz[i]}, {ux, uy, uz},
+        timestep);
+    typename Law::State scratch{};
+    const contact::ContactForce c = law.evaluate(g, scratch);
+    fx[i] += touching * c.force.x;
+    fy[i] += touching * c.force.y;
+    fz[i] += touching * c.force.z;
+    tx[i] += touching * c.torque.x;
+    ty[i] += touching * c.torque.y;
+    tz[i] += touching * c.torque.z;
+  }
+}
+
+// A plane touched by nearly every particle, all of one material: every particle is
+// evaluated, with its overlap clamped at zero and the result masked, so the loop has
+// no branch and vectorises.
+template <class Law>
+void dense_wall_forces(const Law* laws, const Plane& plane,
+                       double time, const contact::KinematicsView& k, double timestep,
+                       std::size_t first, std::size_t last, const contact::ForceView& out,
+                       contact::OverlapStats& stats) noexcept {
+  const Vec3 origin = plane.origin_at(time);
+  const Vec3 wall_velocity = plane.velocity_at(time);
+  const Vec3 n = plane.normal;
+  const auto wm = static_cast<std::size_t>(plane.material);
+  // Overlap statistics in a pass of their own: a max reduction would keep the compiler
+  // from vectorising the force loop.
+  double max_overlap = stats.max_overlap, max_fraction = stats.max_fraction;
+#pragma omp simd reduction(max : max_overlap, max_fraction)
+  for (std::size_t i = first; i < last; ++i) {
+    const double overlap = k.radius[i] -
+        ((k.x[i] - origin.x) * n.x + (k.y[i] - origin.y) * n.y + (k.z[i] - origin.z) * n.z);
+    max_overlap = overlap > max_overlap ? overlap : max_overlap;
+    const double fraction = overlap / k.radius[i];
+    max_fraction = fraction > max_fraction ? fraction : max_fraction;
+  }
+  stats.max_overlap = max_overlap;
+  stats.max_fraction = max_fraction;
+  dense_wall_loop(laws[wm], origin.x, origin.y, origin.z, n.x, n.y, n.z, wall_velocity.x,
+                  wall_velocity.y, wall_velocity.z, timestep, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy,
+                  k.wz, k.radius, out.fx, out.fy, out.fz, out.tx, out.ty, out.tz, first, last);
+}
+
+template <class Law>
+void wall_forces(const Law* laws, std::size_t particle_material_count,
+                 std::size_t wall_material_count, const Plane* planes,
                  std::size_t plane_count, double time, const contact::KinematicsView& k,
                  typename Law::State* history, std::size_t particle_count, double timestep,
                  std::size_t first, std::size_t last, const contact::ForceView& out,
                  contact::OverlapStats& stats) noexcept {
   for (std::size_t w = 0; w < plane_count; ++w) {
     const Plane& plane = planes[w];
+    if constexpr (!Law::has_history) {
+      if (plane.mostly_in_contact && particle_material_count == 1) {
+        dense_wall_forces(laws, plane, time, k, timestep, first, last, out, stats);
+        continue;
+      }
+    }
     const Vec3 origin = plane.origin_at(time);
     const Vec3 wall_velocity = plane.velocity_at(time);
     const Vec3 n = plane.normal;

@@ -1,5 +1,7 @@
 #include "shakebox/integrate/kick_drift.hpp"
 
+#include <cmath>
+
 namespace shakebox::integrate {
 
 void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
@@ -25,6 +27,18 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
   const double* __restrict tz = p.tz.data();
   const double* __restrict im = p.inv_mass.data();
   const double* __restrict ii = p.inv_inertia.data();
+  // Periodic wrapping and minimum images without branches: along a closed axis the
+  // inverse length is zero and the correction vanishes.
+  double len[3], inv[3];
+  for (int a = 0; a < 3; ++a) {
+    len[a] = box.periodic[a] ? box.length[a] : 0.0;
+    inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
+  }
+  const double* __restrict r = p.radius.data();
+  const bool confine = k.confine_to_floor;
+  double lo0 = moved.lo[0], lo1 = moved.lo[1], lo2 = moved.lo[2];
+  double hi0 = moved.hi[0], hi1 = moved.hi[1], hi2 = moved.hi[2];
+#pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2)
   for (std::size_t i = first; i < last; ++i) {
     vx[i] += kt * fx[i] * im[i];
     vy[i] += kt * fy[i] * im[i];
@@ -32,10 +46,28 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
     wx[i] += kr * tx[i] * ii[i];
     wy[i] += kr * ty[i] * ii[i];
     wz[i] += kr * tz[i] * ii[i];
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    z[i] += dt * vz[i];
+    double xn = x[i] + dt * vx[i];
+    double yn = y[i] + dt * vy[i];
+    double zn = z[i] + dt * vz[i];
+    xn -= len[0] * std::floor(xn * inv[0]);
+    yn -= len[1] * std::floor(yn * inv[1]);
+    zn = confine && zn > r[i] ? r[i] : zn;
+    x[i] = xn;
+    y[i] = yn;
+    z[i] = zn;
+    double dx = xn - x_ref[i], dy = yn - y_ref[i];
+    const double dz = zn - z_ref[i];
+    dx -= len[0] * std::nearbyint(dx * inv[0]);
+    dy -= len[1] * std::nearbyint(dy * inv[1]);
+    lo0 = dx < lo0 ? dx : lo0;
+    lo1 = dy < lo1 ? dy : lo1;
+    lo2 = dz < lo2 ? dz : lo2;
+    hi0 = dx > hi0 ? dx : hi0;
+    hi1 = dy > hi1 ? dy : hi1;
+    hi2 = dz > hi2 ? dz : hi2;
   }
+  moved.lo[0] = lo0; moved.lo[1] = lo1; moved.lo[2] = lo2;
+  moved.hi[0] = hi0; moved.hi[1] = hi1; moved.hi[2] = hi2;
   if (k.law_vx != nullptr) {
     const double h = 0.5 * dt;
     for (std::size_t i = first; i < last; ++i) {
@@ -43,23 +75,6 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
       k.law_vy[i] = vy[i] + h * fy[i] * im[i];
       k.law_vz[i] = vz[i] + h * fz[i] * im[i];
     }
-  }
-  if (k.confine_to_floor) {
-    const double* r = p.radius.data();
-    for (std::size_t i = first; i < last; ++i) z[i] = z[i] < r[i] ? z[i] : r[i];
-  }
-  // Wrap along periodic axes and track displacements since the last list build.
-  for (int a = 0; a < 3; ++a) {
-    if (!box.periodic[a]) continue;
-    double* c = a == 0 ? x : (a == 1 ? y : z);
-    const double l = box.length[a];
-    for (std::size_t i = first; i < last; ++i) {
-      c[i] = c[i] < 0.0 ? c[i] + l : (c[i] >= l ? c[i] - l : c[i]);
-    }
-  }
-  for (std::size_t i = first; i < last; ++i) {
-    moved.include(box.minimum_image(x[i] - x_ref[i], 0), box.minimum_image(y[i] - y_ref[i], 1),
-                  z[i] - z_ref[i]);
   }
 }
 

@@ -61,7 +61,7 @@ void dump_string(std::string& out, const std::string& s) {
 
 void dump_number(std::string& out, double d) {
   if (!std::isfinite(d)) { out += "null"; return; }
-  if (d == std::floor(d) && std::fabs(d) < 1e15) {
+  if (d == std::floor(d) && std::fabs(d) < 1e15 && !(d == 0.0 && std::signbit(d))) {
     out += std::to_string(static_cast<long long>(d));
     return;
   }
@@ -125,6 +125,36 @@ struct Parser {
   }
   void ws() { while (p < s.size() && (s[p] == ' ' || s[p] == '\n' || s[p] == '\t' || s[p] == '\r')) ++p; }
   bool eat(char c) { ws(); if (p < s.size() && s[p] == c) { ++p; return true; } return false; }
+  unsigned hex4() {
+    if (p + 4 > s.size()) fail("bad escape");
+    unsigned code = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char h = s[p++];
+      code <<= 4;
+      if (h >= '0' && h <= '9') code |= static_cast<unsigned>(h - '0');
+      else if (h >= 'a' && h <= 'f') code |= static_cast<unsigned>(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F') code |= static_cast<unsigned>(h - 'A' + 10);
+      else fail("bad \\u escape");
+    }
+    return code;
+  }
+  static void append_utf8(std::string& out, unsigned code) {
+    if (code < 0x80) {
+      out += static_cast<char>(code);
+    } else if (code < 0x800) {
+      out += static_cast<char>(0xC0 | (code >> 6));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else if (code < 0x10000) {
+      out += static_cast<char>(0xE0 | (code >> 12));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | (code >> 18));
+      out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+      out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (code & 0x3F));
+    }
+  }
   std::string str() {
     if (!eat('"')) fail("expected string");
     std::string out;
@@ -140,12 +170,15 @@ struct Parser {
           case 'b': out += '\b'; break;
           case 'f': out += '\f'; break;
           case 'u': {
-            if (p + 4 > s.size()) fail("bad escape");
-            unsigned code = std::stoul(std::string(s.substr(p, 4)), nullptr, 16);
-            p += 4;
-            if (code < 0x80) out += static_cast<char>(code);
-            else if (code < 0x800) { out += static_cast<char>(0xC0 | (code >> 6)); out += static_cast<char>(0x80 | (code & 0x3F)); }
-            else { out += static_cast<char>(0xE0 | (code >> 12)); out += static_cast<char>(0x80 | ((code >> 6) & 0x3F)); out += static_cast<char>(0x80 | (code & 0x3F)); }
+            unsigned code = hex4();
+            if (code >= 0xD800 && code < 0xDC00) {  // a surrogate pair encodes one code point
+              if (p + 2 > s.size() || s[p] != '\\' || s[p + 1] != 'u') fail("unpaired surrogate");
+              p += 2;
+              const unsigned low = hex4();
+              if (low < 0xDC00 || low >= 0xE000) fail("unpaired surrogate");
+              code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+            }
+            append_utf8(out, code);
             break;
           }
           default: out += e;
@@ -187,6 +220,9 @@ struct Parser {
     if (s.substr(p, 4) == "true") { p += 4; return Json(true); }
     if (s.substr(p, 5) == "false") { p += 5; return Json(false); }
     if (s.substr(p, 4) == "null") { p += 4; return Json(); }
+    // JSON numbers only: from_chars alone would also take nan and inf.
+    const char lead = c == '-' && p + 1 < s.size() ? s[p + 1] : c;
+    if (lead < '0' || lead > '9') fail("bad value");
     double d = 0;
     auto res = std::from_chars(s.data() + p, s.data() + s.size(), d);
     if (res.ec != std::errc()) fail("bad value");

@@ -22,7 +22,7 @@ std::vector<boundary::Plane> tray_planes(const io::Config& c, bool shaken) {
           ? boundary::Motion::sinusoidal({1, 0, 0}, c.shaking.amplitude, c.shaking.angular_frequency, c.shaking.phase)
           : boundary::Motion{};
   std::vector<boundary::Plane> planes;
-  planes.push_back({"floor", {0, 0, 0}, {0, 0, 1}, motion, 0});
+  planes.push_back({"floor", {0, 0, 0}, {0, 0, 1}, motion, 0, true});
   if (!c.system.periodic[1] && c.system.side_walls) {
     planes.push_back({"wall_y0", {0, 0, 0}, {0, 1, 0}, motion, 0});
     planes.push_back({"wall_y1", {0, box[1], 0}, {0, -1, 0}, motion, 0});

@@ -219,7 +219,8 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
   const auto& t = sim.timers();
   summary["phase_seconds"]["integration"] = t.integration;
   summary["phase_seconds"]["neighbor"] = t.neighbor;
-  summary["phase_seconds"]["contacts"] = t.pairs;
+  summary["phase_seconds"]["pair_contacts"] = t.pairs;
+  summary["phase_seconds"]["wall_contacts"] = t.walls;
   summary["phase_seconds"]["run_loop_total"] = loop_time;
   io::write_text_atomic(o.out_dir / "summary.json", summary.dump());
   if (result.ok) {

@@ -171,16 +171,8 @@ void Simulation::rebuild_list() {
 
 template <class Law>
 void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_t first,
-                                std::size_t last, contact::OverlapStats& stats) {
-  for (std::size_t i = first; i < last; ++i) {
-    const double m = 1.0 / p_.inv_mass[i];
-    p_.fx[i] = m * settings_.gravity.x;
-    p_.fy[i] = m * settings_.gravity.y;
-    p_.fz[i] = m * settings_.gravity.z;
-    p_.tx[i] = 0.0;
-    p_.ty[i] = 0.0;
-    p_.tz[i] = 0.0;
-  }
+                                std::size_t last, contact::OverlapStats& stats, PhaseClock* clock,
+                                PhaseTimers* timers) {
   const contact::KinematicsView view = law_view();
   const contact::ForceView out{p_.fx.data(), p_.fy.data(), p_.fz.data(),
                                p_.tx.data(), p_.ty.data(), p_.tz.data()};
@@ -193,10 +185,13 @@ void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_
     wall_history = wall_history_.data();
   }
   contact::pair_forces(laws.pair.data(), particle_material_count_, view, box_, list_,
-                       pair_history, settings_.timestep, first, last, out, stats);
-  boundary::wall_forces(laws.wall.data(), wall_material_count_, planes_.data(), planes_.size(), t,
+                       pair_history, settings_.timestep, p_.inv_mass.data(), settings_.gravity, first,
+                       last, out, stats);
+  if (clock) clock->lap(timers->pairs);
+  boundary::wall_forces(laws.wall.data(), particle_material_count_, wall_material_count_, planes_.data(), planes_.size(), t,
                         view, wall_history, p_.size(), settings_.timestep, first, last, out,
                         stats);
+  if (clock) clock->lap(timers->walls);
 }
 
 template <class Law>
@@ -206,8 +201,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   const bool verlet = settings_.scheme == integrate::Scheme::VelocityVerlet;
   if (!forces_current_) {
     PhaseClock clock;
-    compute_forces(laws, time(), 0, n, overlaps_);
-    clock.lap(timers_.pairs);
+    compute_forces(laws, time(), 0, n, overlaps_, &clock, &timers_);
     forces_current_ = true;
   }
   if (steps <= 0) return;
@@ -253,8 +247,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         if (tid == 0) clock.lap(local.neighbor);
       }
       const double t = start_time_ + static_cast<double>(step0 + s + 1 - start_step_) * dt;
-      compute_forces(laws, t, first, last, slot.overlaps);
-      if (tid == 0) clock.lap(local.pairs);
+      compute_forces(laws, t, first, last, slot.overlaps, tid == 0 ? &clock : nullptr, &local);
 #pragma omp barrier
     }
     if (verlet) integrate::kick(p_, 0.5 * dt, 0.5 * dt, first, last);
@@ -263,6 +256,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   timers_.integration += local.integration;
   timers_.neighbor += local.neighbor;
   timers_.pairs += local.pairs;
+  timers_.walls += local.walls;
   step_ += steps;
   if (!verlet) thesis_started_ = true;
 }

@@ -96,7 +96,7 @@ class Simulation {
   void run_steps(const LawTables<Law>& laws, std::int64_t steps);
   template <class Law>
   void compute_forces(const LawTables<Law>& laws, double t, std::size_t first, std::size_t last,
-                      contact::OverlapStats& stats);
+                      contact::OverlapStats& stats, PhaseClock* clock, PhaseTimers* timers);
   void rebuild_list();
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
