@@ -26,6 +26,11 @@ class VerletList {
   [[nodiscard]] std::size_t entries() const noexcept { return neighbors_.size(); }
   [[nodiscard]] const std::vector<std::uint32_t>& neighbors() const noexcept { return neighbors_; }
   [[nodiscard]] const std::vector<std::size_t>& offsets() const noexcept { return offsets_; }
+  // A list saved earlier (checkpoints), taken as it is.
+  void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
+    offsets_ = std::move(offsets);
+    neighbors_ = std::move(neighbors);
+  }
 
  private:
   std::vector<std::size_t> offsets_{0};

@@ -9,7 +9,11 @@
 #include <fstream>
 #include <numbers>
 
+#include <atomic>
+#include <csignal>
+
 #include "shakebox/core/input_error.hpp"
+#include "shakebox/io/checkpoint.hpp"
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/json.hpp"
 #include "shakebox/io/snapshot.hpp"
@@ -75,7 +79,71 @@ void write_snapshot(const io::Config& c, const fs::path& out, const io::Snapshot
   }
 }
 
+// Set by SIGINT/SIGTERM; the loop checkpoints and returns at the next chunk boundary.
+std::atomic<int> g_stop_signal{0};
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// Catches SIGINT and SIGTERM for the lifetime of a run, then restores what was there.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+// What the loop carries between a run's start, its checkpoints and its resumption.
+struct Session {
+  const io::Config& config;
+  const RunOptions& options;
+  RunLog& log;
+  std::vector<io::PvdEntry> pvd;
+  std::int64_t snapshots_written = 0;
+  double wall_before = 0.0;  // [s] spent in earlier parts of the run
+};
+
+void write_checkpoint(const Session& s, const sim::Simulation& sim, double wall_time) {
+  io::Checkpoint cp;
+  cp.state = sim.state();
+  cp.resolved_config = io::resolved_toml(s.config);
+  cp.vtk_files = s.pvd;
+  cp.snapshots_written = s.snapshots_written;
+  cp.wall_time = wall_time;
+  io::write_checkpoint(s.options.out_dir / "checkpoint.bin", cp);
+}
+
+RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_clock::time_point wall_start);
+
 }  // namespace
+
+double parse_duration(const std::string& text, const std::string& flag) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw core::InputError(flag + " " + text + ": expected a duration such as 600, 30s, 10min or 2h");
+  }
+  const std::string unit = text.substr(used);
+  const double scale = unit.empty() || unit == "s" ? 1.0 : unit == "min" || unit == "m" ? 60.0 : unit == "h" ? 3600.0 : -1.0;
+  if (scale < 0.0 || !(v >= 0.0)) {
+    throw core::InputError(flag + " " + text + ": expected a duration such as 600, 30s, 10min or 2h");
+  }
+  return v * scale;
+}
 
 std::vector<double> snapshot_times(double omega, double phase, int stride, double interval, double duration) {
   std::vector<double> t;
@@ -106,6 +174,27 @@ int resolve_threads(int requested, const io::Config& c) {
 RunResult run_tray(const io::Config& c, const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const int threads = resolve_threads(o.threads, c);
+  // Everything that can be refused is checked before the run directory is touched.
+  io::Snapshot initial;
+  std::string initial_note;
+  if (!c.particle.empty()) {
+    initial = explicit_particles(c);
+    initial_note = format("initial state: %g spheres from [[particle]] tables", static_cast<double>(c.particle.size()));
+  } else if (!c.system.initial_state.empty()) {
+    try {
+      initial = io::read_h5md(c.system.initial_state);
+    } catch (const io::SnapshotError& e) {
+      throw core::InputError(std::string("system.initial_state: ") + e.what());
+    }
+    if (static_cast<int>(initial.size()) != c.system.particles) {
+      throw core::InputError("system.initial_state: " + c.system.initial_state + " holds " +
+                             std::to_string(initial.size()) + " particles, system.particles is " +
+                             std::to_string(c.system.particles));
+    }
+    initial_note = "initial state: " + c.system.initial_state;
+  } else {
+    (void)lattice_sample(c);  // refuses a sample that does not fit
+  }
   fs::create_directories(o.out_dir / "snapshots");
   RunLog log(o.out_dir / "run.log", o.quiet);
   io::write_text_atomic(o.out_dir / "config.resolved.toml", io::resolved_toml(c));
@@ -131,22 +220,8 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
            format(", peak floor acceleration %.3g m/s^2 = %.3g g", peak,
                   c.run.gravity != 0.0 ? peak / std::fabs(c.run.gravity) : 0.0));
 
-  io::Snapshot initial;
-  if (!c.particle.empty()) {
-    initial = explicit_particles(c);
-    log.line(format("initial state: %g spheres from [[particle]] tables", static_cast<double>(c.particle.size())));
-  } else if (!c.system.initial_state.empty()) {
-    try {
-      initial = io::read_h5md(c.system.initial_state);
-    } catch (const io::SnapshotError& e) {
-      throw core::InputError(std::string("system.initial_state: ") + e.what());
-    }
-    if (static_cast<int>(initial.size()) != c.system.particles) {
-      throw core::InputError("system.initial_state: " + c.system.initial_state + " holds " +
-                             std::to_string(initial.size()) + " particles, system.particles is " +
-                             std::to_string(c.system.particles));
-    }
-    log.line("initial state: " + c.system.initial_state);
+  if (!initial_note.empty()) {
+    log.line(initial_note);
   } else {
     log.line(format("preparing the sample (thesis 3.5.3): seed %g, settling %g s", static_cast<double>(c.system.seed),
                     c.prepare.settling_time));
@@ -154,23 +229,64 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
     initial = prepare_sample(c, threads, [&](double t) { settle.update(t, std::llround(t / dt)); });
     settle.finish();
   }
-
   sim::Simulation sim(particles_from_snapshot(initial, c.material.density), tray_box(c), tray_planes(c),
                       tray_contacts(c), tray_settings(c, threads));
-  std::vector<io::PvdEntry> pvd;
-  write_snapshot(c, o.out_dir, sim.snapshot(), pvd);
+  Session session{c, o, log, {}, 0, 0.0};
+  write_snapshot(c, o.out_dir, sim.snapshot(), session.pvd);
+  session.snapshots_written = 1;
+  return run_loop(session, sim, wall_start);
+}
+
+RunResult resume_tray(const RunOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path config_file = o.out_dir / "config.resolved.toml";
+  const fs::path checkpoint_file = o.out_dir / "checkpoint.bin";
+  if (!fs::exists(checkpoint_file)) {
+    throw core::InputError(checkpoint_file.string() + ": no checkpoint to resume from");
+  }
+  const io::Config c = io::load_config(config_file);
+  io::Checkpoint cp;
+  try {
+    cp = io::read_checkpoint(checkpoint_file);
+  } catch (const io::SnapshotError& e) {
+    throw core::InputError(e.what());
+  }
+  if (cp.resolved_config != io::resolved_toml(c)) {
+    throw core::InputError(config_file.string() + ": differs from the configuration the checkpoint was written with");
+  }
+  const int threads = resolve_threads(o.threads, c);
+  RunLog log(o.out_dir / "run.log", o.quiet);
+  sim::Simulation sim(std::move(cp.state), tray_box(c), tray_planes(c), tray_contacts(c), tray_settings(c, threads));
+  log.line(format("resuming at t = %.6g s (step %g) with %g threads", sim.time(), static_cast<double>(sim.step()),
+                  threads));
+  Session session{c, o, log, std::move(cp.vtk_files), cp.snapshots_written, cp.wall_time};
+  return run_loop(session, sim, wall_start);
+}
+
+namespace {
+
+RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_clock::time_point wall_start) {
+  const io::Config& c = session.config;
+  const RunOptions& o = session.options;
+  RunLog& log = session.log;
+  const double dt = c.run.timestep;
+  const double tc = shortest_collision_duration(c);
+  const int threads = sim.settings().threads;
+  const auto times = snapshot_times(c.shaking.angular_frequency, c.shaking.phase,
+                                    c.output.snapshot_turning_points, c.output.snapshot_interval, c.run.duration);
   std::vector<std::int64_t> snapshot_steps;
   for (double t : times) snapshot_steps.push_back(std::llround(t / dt));
   snapshot_steps.erase(std::unique(snapshot_steps.begin(), snapshot_steps.end()), snapshot_steps.end());
-
+  StopSignals signals;
+  auto last_checkpoint = std::chrono::steady_clock::now();
   const auto total = static_cast<std::int64_t>(std::llround(c.run.duration / dt));
   const std::int64_t chunk = c.run.steps_per_chunk;
   std::size_t next_snapshot = 0;
-  while (next_snapshot < snapshot_steps.size() && snapshot_steps[next_snapshot] <= 0) ++next_snapshot;
+  while (next_snapshot < snapshot_steps.size() && snapshot_steps[next_snapshot] <= sim.step()) ++next_snapshot;
   sim::Progress progress("run", c.run.duration, o.quiet);
   RunResult result;
   const auto loop_start = std::chrono::steady_clock::now();
-  std::size_t snapshots_written = 1;
+  const std::int64_t first_step = sim.step();
   while (sim.step() < total) {
     // Chunk boundaries depend on step numbers only, never on timing: results stay
     // bit-identical whatever the machine, the thread count or the progress display.
@@ -182,24 +298,39 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
       break;
     }
     if (next_snapshot < snapshot_steps.size() && sim.step() == snapshot_steps[next_snapshot]) {
-      write_snapshot(c, o.out_dir, sim.snapshot(), pvd);
-      ++snapshots_written;
+      write_snapshot(c, o.out_dir, sim.snapshot(), session.pvd);
+      ++session.snapshots_written;
       ++next_snapshot;
     }
-    progress.update(sim.time(), sim.step());
+    progress.update(sim.time(), sim.step() - first_step);
+    // Checkpoints never change the state: results are the same with or without them.
+    const auto now = std::chrono::steady_clock::now();
+    const bool due = o.checkpoint_every > 0.0 &&
+                     std::chrono::duration<double>(now - last_checkpoint).count() >= o.checkpoint_every;
+    if (due || g_stop_signal != 0) {
+      write_checkpoint(session, sim, session.wall_before + std::chrono::duration<double>(now - wall_start).count());
+      last_checkpoint = now;
+      if (g_stop_signal != 0) {
+        result.interrupted = true;
+        result.message = std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                         ": checkpoint written; continue with `shakebox run --resume " + o.out_dir.string() + "`";
+        break;
+      }
+    }
   }
   progress.finish();
   const auto end = std::chrono::steady_clock::now();
   result.steps = sim.step();
   result.simulated_time = sim.time();
-  result.wall_time = std::chrono::duration<double>(end - wall_start).count();
+  result.wall_time = session.wall_before + std::chrono::duration<double>(end - wall_start).count();
   const double loop_time = std::chrono::duration<double>(end - loop_start).count();
   result.particle_steps_per_second =
-      loop_time > 0.0 ? static_cast<double>(sim.step()) * static_cast<double>(sim.particles().size()) / loop_time : 0.0;
+      loop_time > 0.0 ? static_cast<double>(sim.step() - first_step) * static_cast<double>(sim.particles().size()) / loop_time
+                      : 0.0;
 
   io::Json summary = io::Json::object();
-  summary["status"] = result.ok ? "completed" : "failed";
-  if (!result.ok) summary["message"] = result.message;
+  summary["status"] = !result.ok ? "failed" : result.interrupted ? "interrupted" : "completed";
+  if (!result.message.empty()) summary["message"] = result.message;
   summary["steps"] = static_cast<double>(result.steps);
   summary["simulated_time"] = result.simulated_time;
   summary["wall_time"] = result.wall_time;
@@ -215,7 +346,7 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
   summary["collision_duration_estimate"] = tc;
   summary["collision_duration_over_timestep"] = tc / dt;
   summary["list_builds"] = static_cast<double>(sim.list_builds());
-  summary["snapshots"] = static_cast<double>(snapshots_written);
+  summary["snapshots"] = static_cast<double>(session.snapshots_written);
   const auto& t = sim.timers();
   summary["phase_seconds"]["integration"] = t.integration;
   summary["phase_seconds"]["neighbor"] = t.neighbor;
@@ -223,7 +354,9 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
   summary["phase_seconds"]["wall_contacts"] = t.walls;
   summary["phase_seconds"]["run_loop_total"] = loop_time;
   io::write_text_atomic(o.out_dir / "summary.json", summary.dump());
-  if (result.ok) {
+  if (result.interrupted) {
+    log.line("stopped by " + result.message);
+  } else if (result.ok) {
     log.line(format("done: %g steps, %.4g s simulated in %.4g s wall", static_cast<double>(result.steps),
                     result.simulated_time, result.wall_time) +
              format(", %.3g particle-steps/s", result.particle_steps_per_second));
@@ -232,5 +365,7 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
   }
   return result;
 }
+
+}  // namespace
 
 }  // namespace shakebox::scenario

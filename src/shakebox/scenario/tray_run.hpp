@@ -15,12 +15,14 @@ namespace shakebox::scenario {
 
 struct RunOptions {
   std::filesystem::path out_dir = "out/run";
-  int threads = 0;     // 0: run.threads, or all cores
-  bool quiet = false;  // no progress and no log lines on stderr
+  int threads = 0;                // 0: run.threads, or all cores
+  bool quiet = false;             // no progress and no log lines on stderr
+  double checkpoint_every = 0.0;  // [s] of wall time between checkpoints; 0: only on a signal
 };
 
 struct RunResult {
   bool ok = true;
+  bool interrupted = false;  // SIGINT or SIGTERM: a checkpoint was written, resume later
   std::string message;  // why it stopped, when it did
   std::int64_t steps = 0;
   double simulated_time = 0.0;        // [s]
@@ -34,6 +36,12 @@ struct RunResult {
                                                  double interval, double duration);
 
 [[nodiscard]] RunResult run_tray(const io::Config& config, const RunOptions& options);
+// Continues the run in options.out_dir from its checkpoint (`shakebox run --resume DIR`),
+// bit-identically to an uninterrupted run. Throws core::InputError without a checkpoint.
+[[nodiscard]] RunResult resume_tray(const RunOptions& options);
+
+// "90", "30s", "10min", "2h" -> seconds; throws core::InputError naming the flag.
+[[nodiscard]] double parse_duration(const std::string& text, const std::string& flag);
 
 // The thread count a run uses: explicit, then run.threads, then all cores.
 [[nodiscard]] int resolve_threads(int requested, const io::Config& config);

@@ -77,10 +77,7 @@ Simulation::Simulation(core::Particles particles, const core::Box& box,
       start_time_(start_time),
       start_step_(start_step),
       step_(start_step) {
-  if (!(settings_.timestep > 0.0)) throw std::invalid_argument("timestep must be positive");
-  if (settings_.threads < 1) settings_.threads = 1;
-  select_tables(laws_, contact::make_law(contacts.selection, contact::ContactParameters{}), contacts);
-  has_history_ = contacts.selection.tangential == contact::TangentialKind::CundallStrack;
+  select_laws(contacts);
   for (const auto& m : p_.material) {
     if (m < 0 || static_cast<std::size_t>(m) >= particle_material_count_) {
       throw std::invalid_argument("particle material index out of range");
@@ -101,6 +98,76 @@ Simulation::Simulation(core::Particles particles, const core::Box& box,
   for (double& c : p_.x) c = box_.wrap(c, 0);
   for (double& c : p_.y) c = box_.wrap(c, 1);
   rebuild_list();
+}
+
+Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<boundary::Plane> planes,
+                       const ContactSetup& contacts, const Settings& settings)
+    : p_(std::move(st.particles)),
+      box_(box),
+      planes_(std::move(planes)),
+      settings_(settings),
+      particle_material_count_(contacts.particle_materials.size()),
+      wall_material_count_(contacts.wall_materials.size()),
+      cells_(box, 2.0 * largest_radius(p_) + settings.skin),
+      start_time_(st.start_time),
+      start_step_(st.start_step),
+      step_(st.step) {
+  select_laws(contacts);
+  const std::size_t n = p_.size();
+  const bool sizes_match =
+      st.x_ref.size() == n && st.list_offsets.size() == n + 1 &&
+      (settings_.scheme != integrate::Scheme::Thesis || st.law_vx.size() == n) &&
+      (!has_history_ || (st.pair_history.size() == st.list_neighbors.size() &&
+                         st.wall_history.size() == planes_.size() * n));
+  if (!sizes_match) throw std::invalid_argument("saved state does not fit this configuration");
+  law_vx_ = std::move(st.law_vx);
+  law_vy_ = std::move(st.law_vy);
+  law_vz_ = std::move(st.law_vz);
+  x_ref_ = std::move(st.x_ref);
+  y_ref_ = std::move(st.y_ref);
+  z_ref_ = std::move(st.z_ref);
+  list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors));
+  pair_history_ = std::move(st.pair_history);
+  wall_history_ = std::move(st.wall_history);
+  list_builds_ = st.list_builds;
+  forces_current_ = st.forces_current;
+  thesis_started_ = st.thesis_started;
+  overlaps_.max_overlap = st.max_overlap;
+  overlaps_.max_fraction = st.max_overlap_fraction;
+  timers_ = st.timers;
+}
+
+void Simulation::select_laws(const ContactSetup& contacts) {
+  if (!(settings_.timestep > 0.0)) throw std::invalid_argument("timestep must be positive");
+  if (box_.periodic[2]) throw std::invalid_argument("z cannot be periodic: the floor closes it");
+  if (settings_.threads < 1) settings_.threads = 1;
+  select_tables(laws_, contact::make_law(contacts.selection, contact::ContactParameters{}), contacts);
+  has_history_ = contacts.selection.tangential == contact::TangentialKind::CundallStrack;
+}
+
+SimulationState Simulation::state() const {
+  SimulationState st;
+  st.particles = p_;
+  st.law_vx = law_vx_;
+  st.law_vy = law_vy_;
+  st.law_vz = law_vz_;
+  st.x_ref = x_ref_;
+  st.y_ref = y_ref_;
+  st.z_ref = z_ref_;
+  st.list_offsets = list_.offsets();
+  st.list_neighbors = list_.neighbors();
+  st.pair_history = pair_history_;
+  st.wall_history = wall_history_;
+  st.list_builds = list_builds_;
+  st.start_time = start_time_;
+  st.start_step = start_step_;
+  st.step = step_;
+  st.forces_current = forces_current_;
+  st.thesis_started = thesis_started_;
+  st.max_overlap = overlaps_.max_overlap;
+  st.max_overlap_fraction = overlaps_.max_fraction;
+  st.timers = timers_;
+  return st;
 }
 
 std::array<std::size_t, 2> Simulation::block(int thread, int threads) const noexcept {

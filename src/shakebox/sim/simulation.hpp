@@ -19,6 +19,7 @@
 #include "shakebox/neighbor/link_cells.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 #include "shakebox/sim/phase_timers.hpp"
+#include "shakebox/sim/simulation_state.hpp"
 
 namespace shakebox::sim {
 
@@ -57,6 +58,11 @@ class Simulation {
   Simulation(core::Particles particles, const core::Box& box, std::vector<boundary::Plane> planes,
              const ContactSetup& contacts, const Settings& settings, double start_time = 0.0,
              std::int64_t start_step = 0);
+
+  // Continues from a saved state (a checkpoint) with the same box, walls, laws, settings.
+  Simulation(SimulationState state, const core::Box& box, std::vector<boundary::Plane> planes,
+             const ContactSetup& contacts, const Settings& settings);
+  [[nodiscard]] SimulationState state() const;
 
   // Advances by `steps` time steps; returns the health of the state afterwards. Velocities
   // are synchronous with positions on return.
@@ -98,6 +104,7 @@ class Simulation {
   void compute_forces(const LawTables<Law>& laws, double t, std::size_t first, std::size_t last,
                       contact::OverlapStats& stats, PhaseClock* clock, PhaseTimers* timers);
   void rebuild_list();
+  void select_laws(const ContactSetup& contacts);
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
   [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;

@@ -1,0 +1,172 @@
+// `shakebox collide`: one two-body collision (or a scan of them) integrated with the
+// engine's contact laws, printed as JSON (thesis 3.2.5, chapter 4; docs/collision-lab.md).
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "command.hpp"
+#include "shakebox/core/input_error.hpp"
+#include "shakebox/scenario/collision.hpp"
+#include "shakebox/scenario/collision_figures.hpp"
+#include "shakebox/scenario/collision_materials.hpp"
+#include "shakebox/scenario/collision_report.hpp"
+#include "shakebox/scenario/collision_scan.hpp"
+
+namespace {
+
+using shakebox::contact::NormalKind;
+using shakebox::contact::TangentialKind;
+namespace scenario = shakebox::scenario;
+
+struct CollideArgs {
+  std::string normal = "viscoelastic";
+  std::string tangential = "none";
+  std::string material;
+  // Chapter 4's parameters: fig. 4.4 (linear dashpot), soft silicon rubber (viscoelastic).
+  double youngs_modulus = 1.0e7, poisson_ratio = 0.5, dissipation = 0.0, dissipation_factor = 1.0;
+  double stiffness = 1.5e5, damping = 0.0;
+  double friction = 0.7, tangential_stiffness = 1.0e5, tangential_damping = 0.007;
+  double radius = 0.1, radius2 = 0.0, density = 1140.0, density2 = 0.0;
+  double velocity = 10.0, eccentricity = 0.0, dt = 0.0;
+  int steps_per_contact = 2000;
+  bool wall = false, no_figures = false;
+  std::vector<std::string> scans;
+  std::string trajectory, output = "collision-scan";
+  std::map<std::string, CLI::Option*> given;  // material properties set explicitly
+};
+
+scenario::CollisionSetup make_setup(const CollideArgs& a) {
+  if (a.given.at("dt")->count() > 0 && !(a.dt > 0.0)) throw shakebox::core::InputError("--dt must be positive");
+  scenario::CollisionSetup s;
+  s.normal = a.normal == "linear" ? NormalKind::Linear : NormalKind::Viscoelastic;
+  s.tangential = a.tangential == "haff-werner"      ? TangentialKind::HaffWerner
+                 : a.tangential == "cundall-strack" ? TangentialKind::CundallStrack
+                                                    : TangentialKind::None;
+  auto& m = s.material;
+  m.youngs_modulus = a.youngs_modulus;
+  m.poisson_ratio = a.poisson_ratio;
+  m.density = a.density;
+  if (!a.material.empty()) {
+    // The preset gives Y, rho, nu; flags given explicitly override it.
+    try {
+      scenario::apply_collision_material(a.material, m);
+    } catch (const shakebox::core::InputError& e) {
+      throw shakebox::core::InputError(std::string("--material: ") + e.what());
+    }
+    if (a.given.at("youngs-modulus")->count() > 0) m.youngs_modulus = a.youngs_modulus;
+    if (a.given.at("poisson-ratio")->count() > 0) m.poisson_ratio = a.poisson_ratio;
+    if (a.given.at("density")->count() > 0) m.density = a.density;
+  }
+  m.dissipation = a.dissipation;
+  m.normal_stiffness = a.stiffness;
+  m.normal_damping = a.damping;
+  m.friction = a.friction;
+  m.tangential_stiffness = a.tangential_stiffness;
+  m.tangential_damping = a.tangential_damping;
+  m.rolling_friction = 0.0;
+  s.dissipation_factor = a.dissipation_factor;
+  s.radius_i = a.radius;
+  s.radius_j = a.radius2;
+  s.density_j = a.density2;
+  s.wall = a.wall;
+  s.speed = a.velocity;
+  s.eccentricity = a.eccentricity;
+  s.timestep = a.dt;
+  s.steps_per_contact = a.steps_per_contact;
+  s.record_trajectory = !a.trajectory.empty();
+  return s;
+}
+
+void run_scan(const CollideArgs& a, const scenario::CollisionSetup& setup) {
+  if (a.scans.size() > 2) throw shakebox::core::InputError("--scan: at most two (an abscissa and a family)");
+  if (!a.trajectory.empty()) throw shakebox::core::InputError("--trajectory records one collision, not a scan");
+  std::vector<scenario::ScanRange> ranges;
+  for (const auto& text : a.scans) ranges.push_back(scenario::parse_scan(text));
+  // Eccentricity is the abscissa whenever it is scanned (figs. 4.4-4.10), a material list
+  // always the family; otherwise the first scan is the abscissa.
+  if (ranges.size() == 2 && (ranges[1].name == "eccentricity" || ranges[0].name == "material")) {
+    std::swap(ranges[0], ranges[1]);
+  }
+  if (ranges[0].name == "material") {
+    throw shakebox::core::InputError("--scan material=... labels a family of curves: add a numeric --scan");
+  }
+  if (ranges.size() == 2 && ranges[0].name == ranges[1].name) {
+    throw shakebox::core::InputError("--scan: the two scans vary the same parameter");
+  }
+  std::optional<scenario::ScanRange> family;
+  if (ranges.size() == 2) family = ranges[1];
+  const auto scan = scenario::run_collision_scan(setup, ranges[0], family);
+  auto json = scenario::collision_scan_json(setup, scan);
+  const std::filesystem::path prefix = a.output;
+  std::filesystem::path csv = prefix;
+  csv += ".csv";
+  scenario::write_collision_scan_csv(csv, scan);
+  auto files = shakebox::io::Json::object();
+  files["csv"] = csv.string();
+  auto figures = shakebox::io::Json::array();
+  if (!a.no_figures) {
+    for (const auto& png : scenario::write_collision_scan_figures(prefix, setup, scan)) figures.push_back(png.string());
+  }
+  files["figures"] = std::move(figures);
+  json["files"] = std::move(files);
+  std::printf("%s\n", json.dump().c_str());
+}
+
+const bool registered = shakebox::app::register_command([](CLI::App& root) {
+  auto a = std::make_shared<CollideArgs>();
+  auto* cmd = root.add_subcommand(
+      "collide", "Integrate a two-body collision with the engine's contact laws; print cor_hs, cor_n, phi', duration as JSON");
+  cmd->add_option("--normal", a->normal, "Normal force: viscoelastic (eq. 3.8/4.25) or linear (eq. 4.21)")
+      ->check(CLI::IsMember({"viscoelastic", "linear"}))->capture_default_str();
+  a->given["youngs-modulus"] = cmd->add_option("--youngs-modulus", a->youngs_modulus, "Y [Pa]")->capture_default_str();
+  a->given["poisson-ratio"] = cmd->add_option("--poisson-ratio", a->poisson_ratio, "nu")->capture_default_str();
+  cmd->add_option("--dissipation", a->dissipation, "A [s]")->capture_default_str();
+  cmd->add_option("--dissipation-factor", a->dissipation_factor, "c in F = rho_el (xi^3/2 + c A sqrt(xi) dxi/dt): 1 as eq. 3.8, 1.5 as eq. 4.25")
+      ->capture_default_str();
+  cmd->add_option("--stiffness", a->stiffness, "k [N/m], linear dashpot")->capture_default_str();
+  cmd->add_option("--damping", a->damping, "gamma [kg/s], linear dashpot")->capture_default_str();
+  cmd->add_option("--tangential", a->tangential, "Tangential force: none, haff-werner (eq. 3.12), cundall-strack (eq. 4.32)")
+      ->check(CLI::IsMember({"none", "haff-werner", "cundall-strack"}))->capture_default_str();
+  cmd->add_option("--friction", a->friction, "Coulomb mu")->capture_default_str();
+  cmd->add_option("--tangential-stiffness", a->tangential_stiffness, "k_t [N/m], Cundall-Strack")->capture_default_str();
+  cmd->add_option("--tangential-damping", a->tangential_damping, "gamma_t [N s/m], Haff-Werner")->capture_default_str();
+  cmd->add_option("--radius", a->radius, "R of sphere 1 [m]")->capture_default_str();
+  cmd->add_option("--radius2", a->radius2, "R of sphere 2 [m] (default: --radius)");
+  a->given["density"] = cmd->add_option("--density", a->density, "rho [kg/m^3] (sphere 2 too unless --density2)")->capture_default_str();
+  cmd->add_option("--density2", a->density2, "rho of sphere 2 [kg/m^3] (default: --density)");
+  cmd->add_option("--velocity", a->velocity, "v, relative speed before impact [m/s]")->capture_default_str();
+  cmd->add_option("--eccentricity", a->eccentricity, "e = d/l in [0, 1) (on a wall: sine of the incidence angle)")
+      ->capture_default_str();
+  cmd->add_flag("--wall", a->wall, "Sphere 1 on a fixed plane instead of two spheres");
+  std::string materials;
+  for (const auto& m : scenario::collision_materials()) materials += (materials.empty() ? "" : ", ") + m.name;
+  cmd->add_option("--material", a->material, "Table 4.1 preset for Y, rho, nu: " + materials);
+  cmd->add_option("--scan", a->scans,
+                  "NAME=from:to:step, NAME=from:to:*factor or NAME=v1,v2,... (twice: abscissa and family of curves)");
+  a->given["dt"] = cmd->add_option("--dt", a->dt, "Time step [s] (default: estimated duration / --steps-per-contact)");
+  cmd->add_option("--steps-per-contact", a->steps_per_contact, "Steps per estimated contact duration")->capture_default_str();
+  cmd->add_option("--trajectory", a->trajectory, "CSV file for the path of one collision");
+  cmd->add_option("--output", a->output, "Path prefix of a scan's CSV and PNG files")->capture_default_str();
+  cmd->add_flag("--no-figures", a->no_figures, "Scan: write the CSV only");
+  cmd->callback([a] {
+    const auto setup = make_setup(*a);
+    if (!a->scans.empty()) {
+      run_scan(*a, setup);
+      return;
+    }
+    const auto result = scenario::simulate_collision(setup);
+    auto json = scenario::collision_result_json(setup, result);
+    if (!a->trajectory.empty()) {
+      scenario::write_collision_trajectory(a->trajectory, result);
+      json["trajectory"] = a->trajectory;
+    }
+    std::printf("%s\n", json.dump().c_str());
+  });
+});
+
+}  // namespace

@@ -1,0 +1,74 @@
+// contact::pair_forces over the reference tray: 4000 spheres of a settled, briefly shaken
+// submonolayer with their Verlet list (few contacts: the spheres still sit near their
+// lattice sites), evaluated with the tray's law (viscoelastic Hertz,
+// Haff-Werner, Brilliantov-Poeschel rolling; thesis eq. 3.8, 3.12, 3.15), the kernel
+// also writing each sphere's weight as it does in a step. Items are particles, so
+// items/s is particles per second through the pair phase.
+#include <benchmark/benchmark.h>
+
+#include <variant>
+
+#include "../sim/tray_state.hpp"
+#include "shakebox/contact/pair_kernel.hpp"
+#include "shakebox/neighbor/link_cells.hpp"
+#include "shakebox/neighbor/verlet_list.hpp"
+
+namespace {
+
+using namespace shakebox;
+
+// squeeze < 1 maps x to squeeze * x: the spheres crowd into that share of the tray
+// length, as in a stripe, so that most list entries are contacts.
+void run_pair_forces(benchmark::State& state, double squeeze) {
+  const bench::TrayState& tray = bench::tray_state();
+  core::Particles p = tray.particles;
+  const std::size_t n = p.size();
+  for (double& x : p.x) x *= squeeze;
+  const double skin = tray.config.neighbor.skin;
+  const neighbor::LinkCells cells(tray.box, 2.0 * tray.largest_radius + skin);
+  std::vector<std::size_t> order, start;
+  cells.bin(p.x.data(), p.y.data(), p.z.data(), n, order, start);
+  neighbor::VerletList list;
+  list.build(cells, tray.box, p.x.data(), p.y.data(), p.z.data(), p.radius.data(), n, skin, order, start);
+
+  const contact::KinematicsView k = bench::kinematics(p);
+  const contact::ForceView out = bench::forces(p);
+  const double dt = tray.config.run.timestep;
+  const double* inv_mass = p.inv_mass.data();
+  const core::Vec3 gravity{0.0, 0.0, tray.config.run.gravity};
+  std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        std::vector<typename Law::State> history(Law::has_history ? list.entries() : 0);
+        for (auto _ : state) {
+          contact::OverlapStats stats;
+          contact::pair_forces(&law, 1, k, tray.box, list, history.data(), dt, inv_mass, gravity, 0, n, out,
+                               stats);
+          benchmark::DoNotOptimize(stats);
+          benchmark::ClobberMemory();
+        }
+      },
+      bench::pair_law(tray.config));
+
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      const std::size_t j = list.neighbor(e);
+      const double dx = tray.box.minimum_image(p.x[i] - p.x[j], 0), dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double range = p.radius[i] + p.radius[j];
+      touching += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+  state.counters["particles"] = static_cast<double>(n);
+  state.counters["list_entries_per_particle"] = static_cast<double>(list.entries()) / static_cast<double>(n);
+  state.counters["contacts_per_particle"] = static_cast<double>(touching) / static_cast<double>(n);
+}
+void BM_PairForces(benchmark::State& state) { run_pair_forces(state, 1.0); }
+// Synthetic: the settled tray squeezed into 40 % of its length (mean x spacing about one
+// mean diameter). Overlaps are far from physical; the case times the law per contact.
+void BM_PairForces_SqueezedStripe(benchmark::State& state) { run_pair_forces(state, 0.4); }
+BENCHMARK(BM_PairForces)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairForces_SqueezedStripe)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,61 @@
+// Top-down rendering by coverage: each pixel takes the fraction of its supersamples that
+// fall inside a disc, so a disc's drawn area equals pi R^2 to within the sampling error.
+#include "shakebox/analysis/render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace shakebox::analysis {
+
+io::GreyImage render_top_down(const io::Snapshot& snapshot, const RenderOptions& options) {
+  if (!(options.pixels_per_metre > 0.0)) throw std::invalid_argument("render: pixels per metre must be positive");
+  if (options.supersampling < 1) throw std::invalid_argument("render: supersampling must be at least 1");
+  const double lx = snapshot.box.length[0], ly = snapshot.box.length[1];
+  const int width = std::max(1, static_cast<int>(std::lround(lx * options.pixels_per_metre)));
+  const int height = std::max(1, static_cast<int>(std::lround(ly * options.pixels_per_metre)));
+  const double sx = width / lx, sy = height / ly;  // exact pixels per metre on each axis
+  std::vector<float> cover(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
+  const int ss = options.supersampling;
+  const double inv_samples = 1.0 / (ss * ss);
+
+  const auto draw = [&](double cx, double cy, double r) {  // centre in pixel units, y down
+    const int x_lo = std::max(0, static_cast<int>(std::floor(cx - r)));
+    const int x_hi = std::min(width - 1, static_cast<int>(std::floor(cx + r)));
+    const int y_lo = std::max(0, static_cast<int>(std::floor(cy - r)));
+    const int y_hi = std::min(height - 1, static_cast<int>(std::floor(cy + r)));
+    for (int py = y_lo; py <= y_hi; ++py) {
+      for (int px = x_lo; px <= x_hi; ++px) {
+        int inside = 0;
+        for (int j = 0; j < ss; ++j) {
+          const double dy = py + (j + 0.5) / ss - cy;
+          for (int i = 0; i < ss; ++i) {
+            const double dx = px + (i + 0.5) / ss - cx;
+            inside += dx * dx + dy * dy <= r * r;
+          }
+        }
+        float& c = cover[static_cast<std::size_t>(py) * static_cast<std::size_t>(width) + static_cast<std::size_t>(px)];
+        c = std::max(c, static_cast<float>(inside * inv_samples));
+      }
+    }
+  };
+
+  for (std::size_t k = 0; k < snapshot.size(); ++k) {
+    const double x = snapshot.box.wrap(snapshot.x[k], 0), y = snapshot.box.wrap(snapshot.y[k], 1);
+    const double rx = snapshot.radius[k] * sx;  // sx and sy differ by under a pixel's rounding
+    const double cx = x * sx, cy = (ly - y) * sy;
+    for (int ix = -1; ix <= 1; ++ix) {
+      if (ix != 0 && !snapshot.box.periodic[0]) continue;
+      for (int iy = -1; iy <= 1; ++iy) {
+        if (iy != 0 && !snapshot.box.periodic[1]) continue;
+        draw(cx + ix * width, cy + iy * height, rx);
+      }
+    }
+  }
+  io::GreyImage image(width, height);
+  for (std::size_t i = 0; i < cover.size(); ++i)
+    image.value[i] = options.tray + (options.particle - options.tray) * cover[i];
+  return image;
+}
+
+}  // namespace shakebox::analysis

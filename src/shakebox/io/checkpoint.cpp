@@ -1,0 +1,162 @@
+#include "shakebox/io/checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <map>
+
+#include "shakebox/io/atomic_file.hpp"
+
+namespace shakebox::io {
+
+namespace {
+
+constexpr char kMagic[] = "shakebox-checkpoint-1\n";
+
+class Writer {
+ public:
+  template <class T>
+  void put(const std::string& name, const std::vector<T>& v) {
+    put_bytes(name, v.data(), v.size() * sizeof(T));
+  }
+  template <class T>
+  void put_value(const std::string& name, const T& v) {
+    put_bytes(name, &v, sizeof(T));
+  }
+  void put_bytes(const std::string& name, const void* data, std::size_t bytes) {
+    const auto n = static_cast<std::uint32_t>(name.size());
+    const auto b = static_cast<std::uint64_t>(bytes);
+    out_.append(reinterpret_cast<const char*>(&n), sizeof n);
+    out_ += name;
+    out_.append(reinterpret_cast<const char*>(&b), sizeof b);
+    out_.append(static_cast<const char*>(data), bytes);
+  }
+  [[nodiscard]] const std::string& bytes() const { return out_; }
+
+ private:
+  std::string out_ = kMagic;
+};
+
+class Reader {
+ public:
+  Reader(const std::filesystem::path& file, std::string bytes) : file_(file) {
+    const std::size_t m = sizeof(kMagic) - 1;
+    if (bytes.size() < m || bytes.compare(0, m, kMagic) != 0) throw SnapshotError(file, "not a shakebox checkpoint");
+    std::size_t p = m;
+    while (p < bytes.size()) {
+      std::uint32_t n = 0;
+      std::uint64_t b = 0;
+      if (p + sizeof n > bytes.size()) fail();
+      std::memcpy(&n, bytes.data() + p, sizeof n);
+      p += sizeof n;
+      if (p + n + sizeof b > bytes.size()) fail();
+      std::string name = bytes.substr(p, n);
+      p += n;
+      std::memcpy(&b, bytes.data() + p, sizeof b);
+      p += sizeof b;
+      if (p + b > bytes.size()) fail();
+      fields_[name] = bytes.substr(p, b);
+      p += b;
+    }
+  }
+  template <class T>
+  void get(const std::string& name, std::vector<T>& v) const {
+    const std::string& raw = field(name);
+    if (raw.size() % sizeof(T) != 0) throw SnapshotError(file_, "field " + name + " has a wrong size");
+    v.resize(raw.size() / sizeof(T));
+    if (!raw.empty()) std::memcpy(v.data(), raw.data(), raw.size());
+  }
+  template <class T>
+  void get_value(const std::string& name, T& v) const {
+    const std::string& raw = field(name);
+    if (raw.size() != sizeof(T)) throw SnapshotError(file_, "field " + name + " has a wrong size");
+    std::memcpy(&v, raw.data(), sizeof(T));
+  }
+  [[nodiscard]] const std::string& field(const std::string& name) const {
+    auto it = fields_.find(name);
+    if (it == fields_.end()) throw SnapshotError(file_, "checkpoint lacks " + name + " (truncated?)");
+    return it->second;
+  }
+
+ private:
+  [[noreturn]] void fail() const { throw SnapshotError(file_, "truncated checkpoint"); }
+  std::filesystem::path file_;
+  std::map<std::string, std::string> fields_;
+};
+
+// The particle arrays, by name, in one place for writing and reading.
+template <class F>
+void each_particle_array(core::Particles& p, F&& f) {
+  f("x", p.x); f("y", p.y); f("z", p.z);
+  f("vx", p.vx); f("vy", p.vy); f("vz", p.vz);
+  f("wx", p.wx); f("wy", p.wy); f("wz", p.wz);
+  f("fx", p.fx); f("fy", p.fy); f("fz", p.fz);
+  f("tx", p.tx); f("ty", p.ty); f("tz", p.tz);
+  f("radius", p.radius); f("inv_mass", p.inv_mass); f("inv_inertia", p.inv_inertia);
+  f("id", p.id); f("material", p.material);
+}
+
+template <class F>
+void each_state_array(sim::SimulationState& s, F&& f) {
+  each_particle_array(s.particles, f);
+  f("law_vx", s.law_vx); f("law_vy", s.law_vy); f("law_vz", s.law_vz);
+  f("x_ref", s.x_ref); f("y_ref", s.y_ref); f("z_ref", s.z_ref);
+  f("list_offsets", s.list_offsets); f("list_neighbors", s.list_neighbors);
+  f("pair_history", s.pair_history); f("wall_history", s.wall_history);
+}
+
+template <class F>
+void each_state_value(sim::SimulationState& s, F&& f) {
+  f("list_builds", s.list_builds); f("start_time", s.start_time); f("start_step", s.start_step);
+  f("step", s.step); f("forces_current", s.forces_current); f("thesis_started", s.thesis_started);
+  f("max_overlap", s.max_overlap); f("max_overlap_fraction", s.max_overlap_fraction);
+  f("timers", s.timers);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
+  Writer w;
+  auto& state = const_cast<sim::SimulationState&>(c.state);  // read only: the visitors take references
+  each_state_array(state, [&](const char* name, const auto& v) { w.put(name, v); });
+  each_state_value(state, [&](const char* name, const auto& v) { w.put_value(name, v); });
+  w.put_bytes("resolved_config", c.resolved_config.data(), c.resolved_config.size());
+  std::vector<double> vtk_times;
+  std::string vtk_names;
+  for (const auto& e : c.vtk_files) {
+    vtk_times.push_back(e.time);
+    vtk_names += e.file + '\n';
+  }
+  w.put("vtk_times", vtk_times);
+  w.put_bytes("vtk_names", vtk_names.data(), vtk_names.size());
+  w.put_value("snapshots_written", c.snapshots_written);
+  w.put_value("wall_time", c.wall_time);
+  w.put_bytes("end", "", 0);
+  write_text_atomic(file, w.bytes());
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SnapshotError(file, "cannot open the checkpoint");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const Reader r(file, std::move(bytes));
+  (void)r.field("end");  // written last: its absence means the file was cut short
+  Checkpoint c;
+  each_state_array(c.state, [&](const char* name, auto& v) { r.get(name, v); });
+  each_state_value(c.state, [&](const char* name, auto& v) { r.get_value(name, v); });
+  c.resolved_config = r.field("resolved_config");
+  std::vector<double> vtk_times;
+  r.get("vtk_times", vtk_times);
+  const std::string& names = r.field("vtk_names");
+  std::size_t p = 0;
+  for (double t : vtk_times) {
+    const std::size_t nl = names.find('\n', p);
+    if (nl == std::string::npos) throw SnapshotError(file, "damaged VTK list");
+    c.vtk_files.push_back({t, names.substr(p, nl - p)});
+    p = nl + 1;
+  }
+  r.get_value("snapshots_written", c.snapshots_written);
+  r.get_value("wall_time", c.wall_time);
+  return c;
+}
+
+}  // namespace shakebox::io

@@ -1,0 +1,81 @@
+// Two-body collision laboratory (thesis 3.2.5 and chapter 4): two spheres, or a sphere
+// and a plane, in vacuum without gravity, integrated through one contact with the
+// engine's own contact laws (contact/law_choice.hpp). The collision ends where the normal
+// force returns to zero while the bodies separate (eq. 4.8); the results are eq. 4.1
+// (cor_hs), eq. 4.2 (cor_n), eq. 4.3 (reorientation of the normal) and the duration.
+#pragma once
+
+#include <vector>
+
+#include "shakebox/contact/law_choice.hpp"
+#include "shakebox/contact/material.hpp"
+#include "shakebox/core/vec3.hpp"
+
+namespace shakebox::scenario {
+
+using core::Vec3;
+
+struct CollisionSetup {
+  contact::NormalKind normal = contact::NormalKind::Viscoelastic;
+  contact::TangentialKind tangential = contact::TangentialKind::None;
+  double dissipation_factor = 1.0;  // c: 1 as eq. 3.8, 3/2 as eq. 4.25
+  // Both bodies (and a wall) are of this material: Y, nu, A, mu, gamma_t, k_t, k, gamma,
+  // and the density of sphere i.
+  contact::Material material;
+  double radius_i = 0.1;      // [m]
+  double radius_j = 0.0;      // [m]; 0: the same as radius_i
+  double density_j = 0.0;     // [kg/m^3]; 0: the same as material.density
+  bool wall = false;          // sphere i on a fixed plane instead of sphere j
+  double speed = 10.0;        // v, relative speed before impact [m/s]
+  double eccentricity = 0.0;  // e = d / l (eq. 4.12); on a wall the sine of the incidence angle
+  double timestep = 0.0;      // [s]; 0: estimated contact duration / steps_per_contact
+  int steps_per_contact = 2000;
+  bool record_trajectory = false;
+};
+
+// The quantities a collision depends on, derived once from the setup.
+struct CollisionBodies {
+  double radius_i, radius_j;  // [m]; radius_j = 0 on a wall
+  double mass_i, mass_j;      // [kg]; mass_j = 0 stands for the wall's infinite mass
+  double effective_mass;      // m_eff [kg]
+  double effective_radius;    // R_eff [m]
+  double contact_distance;    // l = R_i + R_j [m] (R_i on a wall)
+  double normal_speed;        // -rdot^0 = v sqrt(1 - e^2) (eq. 4.13) [m/s]
+  contact::ContactParameters parameters;
+};
+
+struct CollisionSample {
+  double time = 0.0;  // [s] since impact
+  Vec3 position_i, position_j, velocity_i, velocity_j, spin_i, spin_j;
+  double overlap = 0.0;       // xi [m]
+  double overlap_rate = 0.0;  // dxi/dt [m/s]
+  double normal_force = 0.0;  // [N]
+  Vec3 tangential_force;      // on i [N]
+  double reorientation = 0.0; // angle of the normal from its direction at impact [rad]
+};
+
+struct CollisionResult {
+  double cor_hs = 0.0;               // eq. 4.1, normal at impact
+  double cor_n = 0.0;                // eq. 4.2, normal at the end
+  double reorientation_angle = 0.0;  // eq. 4.3 [rad]
+  double contact_duration = 0.0;     // impact to force zero while separating [s]
+  double max_overlap = 0.0;          // [m]
+  double time_of_max_overlap = 0.0;  // [s]
+  double energy_ratio = 0.0;         // kinetic energy (with spin) after / before
+  double normal_impact_speed = 0.0;  // -rdot^0 [m/s]
+  Vec3 spin_i, spin_j;               // after the collision [rad/s]
+  double timestep = 0.0;             // the step used [s]
+  long steps = 0;                    // steps in contact
+  double estimated_duration = 0.0;   // closed form the step was chosen from [s]
+  std::vector<CollisionSample> trajectory;  // every step, when asked for
+};
+
+// Throws core::InputError for setups that describe no collision (negative radii, e >= 1, ...).
+void validate(const CollisionSetup& setup);
+[[nodiscard]] CollisionBodies collision_bodies(const CollisionSetup& setup);
+// Eq. 3.19 (Hertz, 3.218065 T*) or pi / omega0 (linear), at the normal impact speed [s].
+[[nodiscard]] double estimated_contact_duration(const CollisionSetup& setup);
+// Integrates the collision to its end with the law of make_law (no rolling torque).
+[[nodiscard]] CollisionResult simulate_collision(const CollisionSetup& setup);
+
+}  // namespace shakebox::scenario
