@@ -1,6 +1,8 @@
 // Link cells (thesis 3.5.1): the box is cut into cells at least one interaction range
 // wide, so that contacts are sought only in a particle's own and the 26 adjacent cells.
-// Along a non-periodic axis coordinates outside the box are clamped into the edge cells.
+// Along a non-periodic axis coordinates outside the grid are clamped into its edge cells,
+// which keeps every contact findable; so the grid covers only the lowest few cells in z
+// (a submonolayer lives there) and everything higher shares the top cell.
 #pragma once
 
 #include <array>
@@ -20,22 +22,23 @@ class LinkCells {
   [[nodiscard]] std::size_t cell_of(double x, double y, double z) const noexcept;
   [[nodiscard]] std::size_t cell_count() const noexcept { return counts_[0] * counts_[1] * counts_[2]; }
   [[nodiscard]] const std::array<std::size_t, 3>& counts() const noexcept { return counts_; }
-  // Indices of the distinct cells adjacent to (and including) cell c, in a fixed order.
-  [[nodiscard]] const std::vector<std::uint32_t>& adjacent(std::size_t c) const noexcept {
-    return adjacent_[c];
-  }
+  // Indices of the distinct cells adjacent to (and including) cell c, ascending; returns
+  // their number (at most 27).
+  std::size_t adjacent(std::size_t c, std::uint32_t (&out)[27]) const noexcept;
 
   // Counting sort of particles by cell: after the call, particles in cell c are
   // order[start[c]] ... order[start[c+1]-1], in ascending index order.
   void bin(const double* x, const double* y, const double* z, std::size_t n,
-           std::vector<std::size_t>& order, std::vector<std::size_t>& start) const;
+           std::vector<std::size_t>& order, std::vector<std::size_t>& start);
+
+  static constexpr std::size_t kMaxLayers = 8;  // z cells above which all share the top one
 
  private:
   [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;
   core::Box box_;
   std::array<std::size_t, 3> counts_{};
   std::array<double, 3> inv_size_{};
-  std::vector<std::vector<std::uint32_t>> adjacent_;
+  std::vector<std::size_t> cell_scratch_, fill_scratch_;  // reused: no allocation per build
 };
 
 }  // namespace shakebox::neighbor

@@ -10,12 +10,15 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
   neighbors_.clear();
   // Particles are visited in index order so the list, and every force sum, is the same
   // whatever the binning history.
-  std::vector<std::size_t> cell_of_particle(n);
+  cell_of_particle_.resize(n);
   for (std::size_t c = 0; c + 1 < start.size(); ++c) {
-    for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle[order[k]] = c;
+    for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle_[order[k]] = c;
   }
+  std::uint32_t adjacent[27];
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t c : cells.adjacent(cell_of_particle[i])) {
+    const std::size_t count = cells.adjacent(cell_of_particle_[i], adjacent);
+    for (std::size_t a = 0; a < count; ++a) {
+      const std::uint32_t c = adjacent[a];
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
         const std::size_t j = order[k];
         if (j == i) continue;

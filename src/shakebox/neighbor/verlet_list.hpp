@@ -35,6 +35,7 @@ class VerletList {
  private:
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> neighbors_;
+  std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
 };
 
 // Rebuild criterion. For any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c|; with c
