@@ -16,8 +16,9 @@ endif()
 # No -ffast-math: NaN detection and bit-identical results depend on IEEE semantics.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
-# sqrt without errno: the same IEEE results, and loops with square roots can vectorise.
-add_compile_options(-fno-math-errno)
+# sqrt without errno and no floating-point traps assumed: the same IEEE results, and
+# loops with square roots, floor and rounding can vectorise.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(SHAKEBOX_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -28,6 +29,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(CLI11 CONFIG REQUIRED)
+# Optional MPI for `mpirun -np N shakebox sweep ...` (Debian: libopenmpi-dev); without it
+# every rank is a single process and the build is unchanged.
+option(SHAKEBOX_MPI "Spread sweep points over MPI ranks when MPI is found" ON)
+if(SHAKEBOX_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
 
 file(GLOB_RECURSE SHAKEBOX_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/shakebox/*.cpp)
 add_library(shakebox_lib STATIC ${SHAKEBOX_SOURCES})
@@ -35,6 +42,13 @@ set_target_properties(shakebox_lib PROPERTIES OUTPUT_NAME shakebox)
 target_include_directories(shakebox_lib PUBLIC ${PROJECT_SOURCE_DIR}/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(shakebox_lib PUBLIC OpenMP::OpenMP_CXX PkgConfig::TOMLPP PkgConfig::STB ${HDF5_C_LIBRARIES})
 target_compile_definitions(shakebox_lib PUBLIC SHAKEBOX_VERSION="${PROJECT_VERSION}")
+if(MPI_C_FOUND)
+  # Only the MPI wrapper sees mpi.h, so the other sources' flags stay as they are.
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/shakebox/scenario/sweep_mpi.cpp PROPERTIES
+    COMPILE_DEFINITIONS "SHAKEBOX_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1" INCLUDE_DIRECTORIES "${MPI_C_INCLUDE_DIRS}")
+  target_link_libraries(shakebox_lib PUBLIC ${MPI_C_LIBRARIES})
+  message(STATUS "MPI found: `mpirun shakebox sweep` spreads points over ranks")
+endif()
 
 file(GLOB SHAKEBOX_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(shakebox ${SHAKEBOX_APP_SOURCES})

@@ -1,12 +1,13 @@
 // contact::pair_forces over the reference tray: 4000 spheres of a settled, briefly shaken
-// submonolayer with their Verlet list (few contacts: the spheres still sit near their
-// lattice sites), evaluated with the tray's law (viscoelastic Hertz,
-// Haff-Werner, Brilliantov-Poeschel rolling; thesis eq. 3.8, 3.12, 3.15), the kernel
-// also writing each sphere's weight as it does in a step. Items are particles, so
-// items/s is particles per second through the pair phase.
+// submonolayer with their Verlet list (hardly any contacts yet: the spheres still sit near
+// their lattice sites), evaluated with the tray's law (viscoelastic Hertz, Haff-Werner,
+// Brilliantov-Poeschel rolling; thesis eq. 3.8, 3.12, 3.15). Items are particles: items/s
+// is particles per second through the pair phase.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <variant>
+#include <vector>
 
 #include "../sim/tray_state.hpp"
 #include "shakebox/contact/pair_kernel.hpp"
@@ -25,7 +26,7 @@ void run_pair_forces(benchmark::State& state, double squeeze) {
   const std::size_t n = p.size();
   for (double& x : p.x) x *= squeeze;
   const double skin = tray.config.neighbor.skin;
-  const neighbor::LinkCells cells(tray.box, 2.0 * tray.largest_radius + skin);
+  neighbor::LinkCells cells(tray.box, 2.0 * tray.largest_radius + skin);
   std::vector<std::size_t> order, start;
   cells.bin(p.x.data(), p.y.data(), p.z.data(), n, order, start);
   neighbor::VerletList list;
@@ -34,35 +35,35 @@ void run_pair_forces(benchmark::State& state, double squeeze) {
   const contact::KinematicsView k = bench::kinematics(p);
   const contact::ForceView out = bench::forces(p);
   const double dt = tray.config.run.timestep;
-  const double* inv_mass = p.inv_mass.data();
-  const core::Vec3 gravity{0.0, 0.0, tray.config.run.gravity};
+  std::vector<std::uint32_t> touching;  // the kernel's scratch, as sim::Simulation keeps it
   std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
         std::vector<typename Law::State> history(Law::has_history ? list.entries() : 0);
         for (auto _ : state) {
           contact::OverlapStats stats;
-          contact::pair_forces(&law, 1, k, tray.box, list, history.data(), dt, inv_mass, gravity, 0, n, out,
-                               stats);
+          contact::pair_forces(&law, 1, k, tray.box, list, history.data(), dt, 0, n, touching, out, stats);
           benchmark::DoNotOptimize(stats);
           benchmark::ClobberMemory();
         }
       },
       bench::pair_law(tray.config));
 
-  std::size_t touching = 0;
+  std::size_t contacts = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       const std::size_t j = list.neighbor(e);
-      const double dx = tray.box.minimum_image(p.x[i] - p.x[j], 0), dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double dx = tray.box.minimum_image(p.x[i] - p.x[j], 0);
+      const double dy = tray.box.minimum_image(p.y[i] - p.y[j], 1);
+      const double dz = tray.box.minimum_image(p.z[i] - p.z[j], 2);
       const double range = p.radius[i] + p.radius[j];
-      touching += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
+      contacts += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
     }
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.counters["particles"] = static_cast<double>(n);
   state.counters["list_entries_per_particle"] = static_cast<double>(list.entries()) / static_cast<double>(n);
-  state.counters["contacts_per_particle"] = static_cast<double>(touching) / static_cast<double>(n);
+  state.counters["contacts_per_particle"] = static_cast<double>(contacts) / static_cast<double>(n);
 }
 void BM_PairForces(benchmark::State& state) { run_pair_forces(state, 1.0); }
 // Synthetic: the settled tray squeezed into 40 % of its length (mean x spacing about one

@@ -22,6 +22,7 @@ void run_kick_drift(benchmark::State& state, bool thesis) {
   kd.kick_translation = 1.0;
   kd.kick_rotation = 1.0;
   kd.confine_to_floor = tray.config.run.confine_to_floor;
+  kd.gravity = {0.0, 0.0, tray.config.run.gravity};
   if (thesis) {
     kd.law_vx = law_vx.data();
     kd.law_vy = law_vy.data();

@@ -174,7 +174,8 @@ fi
   echo "machine: $(getconf _NPROCESSORS_ONLN) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), load average $(cut -d' ' -f1-3 /proc/loadavg)"
   command -v lmp >/dev/null && echo "lammps:   $(lmp -h 2>/dev/null | grep -m1 'Simulator - ' | sed 's/.*Simulator - //' || true) ($(dpkg-query -W -f='${Version}' lammps 2>/dev/null || true))"
   command -v liggghts >/dev/null && echo "liggghts: $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || true)"
-  [[ -x "$shakebox" ]] && echo "shakebox: $("$shakebox" --version 2>/dev/null || true) ($(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$root" diff --quiet 2>/dev/null || echo '+dirty'))"
+  # The checkout's commit; the binary is whatever was last built from it.
+  [[ -x "$shakebox" ]] && echo "shakebox: $("$shakebox" --version 2>/dev/null || true), ${shakebox} (checkout at $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$root" diff --quiet 2>/dev/null || echo ' with uncommitted changes'))"
   echo
   printf '%-10s %-9s %10s %12s\n' program parallel loop_s us/p-step
   tail -n +2 "$results" | awk -F'\t' '{ printf "%-10s %-9s %10.4g %12.4g\n", $1, $2, $5, $6 }'

@@ -48,6 +48,24 @@ template <class Law>
   }
 }
 
+// Largest overlap with a plane, absolute and relative to R, over a block: a pass of its
+// own, since a max reduction in the force loop would keep it from vectorising.
+[[gnu::noinline]] inline void wall_overlap_stats(double ox, double oy, double oz, double nx, double ny, double nz,
+                               const double* __restrict x, const double* __restrict y,
+                               const double* __restrict z, const double* __restrict radius,
+                               std::size_t first, std::size_t last, contact::OverlapStats& stats) noexcept {
+  double max_overlap = stats.max_overlap, max_fraction = stats.max_fraction;
+#pragma omp simd reduction(max : max_overlap, max_fraction)
+  for (std::size_t i = first; i < last; ++i) {
+    const double overlap = radius[i] - ((x[i] - ox) * nx + (y[i] - oy) * ny + (z[i] - oz) * nz);
+    max_overlap = overlap > max_overlap ? overlap : max_overlap;
+    const double fraction = overlap / radius[i];
+    max_fraction = fraction > max_fraction ? fraction : max_fraction;
+  }
+  stats.max_overlap = max_overlap;
+  stats.max_fraction = max_fraction;
+}
+
 // A plane touched by nearly every particle, all of one material: every particle is
 // evaluated, with its overlap clamped at zero and the result masked, so the loop has
 // no branch and vectorises.
@@ -60,19 +78,7 @@ void dense_wall_forces(const Law* laws, const Plane& plane,
   const Vec3 wall_velocity = plane.velocity_at(time);
   const Vec3 n = plane.normal;
   const auto wm = static_cast<std::size_t>(plane.material);
-  // Overlap statistics in a pass of their own: a max reduction would keep the compiler
-  // from vectorising the force loop.
-  double max_overlap = stats.max_overlap, max_fraction = stats.max_fraction;
-#pragma omp simd reduction(max : max_overlap, max_fraction)
-  for (std::size_t i = first; i < last; ++i) {
-    const double overlap = k.radius[i] -
-        ((k.x[i] - origin.x) * n.x + (k.y[i] - origin.y) * n.y + (k.z[i] - origin.z) * n.z);
-    max_overlap = overlap > max_overlap ? overlap : max_overlap;
-    const double fraction = overlap / k.radius[i];
-    max_fraction = fraction > max_fraction ? fraction : max_fraction;
-  }
-  stats.max_overlap = max_overlap;
-  stats.max_fraction = max_fraction;
+  wall_overlap_stats(origin.x, origin.y, origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last, stats);
   dense_wall_loop(laws[wm], origin.x, origin.y, origin.z, n.x, n.y, n.z, wall_velocity.x,
                   wall_velocity.y, wall_velocity.z, timestep, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy,
                   k.wz, k.radius, out.fx, out.fy, out.fz, out.tx, out.ty, out.tz, first, last);

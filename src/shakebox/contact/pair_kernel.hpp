@@ -1,12 +1,15 @@
-// The one loop over particle pairs: for each particle of a block, its weight plus the
-// sum over its Verlet-list partners of the contact law (inlined, one law per material
-// pair), written over the previous step's force. Each particle accumulates only its own
-// force and torque, in list order, so the sums do not depend on how particles are shared
-// among threads.
+// The one loop over particle pairs of a block of particles. First a branch-free pass over
+// the block's Verlet-list entries picks those in contact (most entries are only within
+// the skin, and a branch per entry would be mispredicted half the time); then the contact
+// law (inlined, one per material pair) runs on those alone. Each particle accumulates
+// only its own force and torque, in list order, so the sums do not depend on how
+// particles are shared among threads.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "shakebox/contact/contact_geometry.hpp"
 #include "shakebox/contact/kinematics_view.hpp"
@@ -16,57 +19,67 @@
 
 namespace shakebox::contact {
 
+// Entries e in [first, last) with overlapping spheres, written to touching; returns their
+// number. Minimum images by multiplication: along a closed axis both factors are zero.
+std::size_t touching_entries(const double* __restrict x, const double* __restrict y,
+                             const double* __restrict z, const double* __restrict radius,
+                             const std::uint32_t* __restrict owner,
+                             const std::uint32_t* __restrict neighbor, const core::Box& box,
+                             std::size_t first, std::size_t last,
+                             std::uint32_t* __restrict touching) noexcept;
+
+// Sets the block's forces and torques to the sum of its pair contacts. touching is
+// scratch space, grown only when the list grows.
 template <class Law>
 void pair_forces(const Law* laws, std::size_t material_count, const KinematicsView& k,
                  const core::Box& box, const neighbor::VerletList& list,
-                 typename Law::State* history, double timestep, const double* inv_mass,
-                 const Vec3& gravity, std::size_t first, std::size_t last, const ForceView& out,
-                 OverlapStats& stats) noexcept {
-  // Minimum images by multiplication: along a closed axis both factors are zero.
-  double len[3], inv[3];
-  for (int a = 0; a < 3; ++a) {
-    len[a] = box.periodic[a] ? box.length[a] : 0.0;
-    inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
-  }
+                 typename Law::State* history, double timestep, std::size_t first,
+                 std::size_t last, std::vector<std::uint32_t>& touching, const ForceView& out,
+                 OverlapStats& stats) {
   for (std::size_t i = first; i < last; ++i) {
-    Vec3 force = gravity * (1.0 / inv_mass[i]);
-    Vec3 torque{};
-    const Vec3 vi{k.vx[i], k.vy[i], k.vz[i]};
-    const Vec3 wi{k.wx[i], k.wy[i], k.wz[i]};
-    const double ri = k.radius[i];
-    const Law* row = laws + static_cast<std::size_t>(k.material[i]) * material_count;
-    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
-      const std::size_t j = list.neighbor(e);
-      double dx = k.x[i] - k.x[j], dy = k.y[i] - k.y[j], dz = k.z[i] - k.z[j];
-      dx -= len[0] * std::nearbyint(dx * inv[0]);
-      dy -= len[1] * std::nearbyint(dy * inv[1]);
-      dz -= len[2] * std::nearbyint(dz * inv[2]);
-      const Vec3 d{dx, dy, dz};
-      const double range = ri + k.radius[j];
-      const double r2 = dot(d, d);
-      if (r2 >= range * range) {
-        if constexpr (Law::has_history) history[e] = {};
-        continue;
-      }
-      const double distance = std::sqrt(r2);
-      const ContactGeometry g = pair_geometry(d, distance, ri, k.radius[j], vi,
-                                              {k.vx[j], k.vy[j], k.vz[j]}, wi,
-                                              {k.wx[j], k.wy[j], k.wz[j]}, timestep);
-      typename Law::State scratch{};
-      typename Law::State& state = [&]() -> typename Law::State& {
-        if constexpr (Law::has_history) return history[e]; else return scratch;
-      }();
-      const ContactForce c = row[k.material[j]].evaluate(g, state);
-      force += c.force;
-      torque += c.torque;
-      stats.include(g.overlap, ri < k.radius[j] ? ri : k.radius[j]);
+    out.fx[i] = 0.0;
+    out.fy[i] = 0.0;
+    out.fz[i] = 0.0;
+    out.tx[i] = 0.0;
+    out.ty[i] = 0.0;
+    out.tz[i] = 0.0;
+  }
+  if (first >= last) return;
+  const std::size_t e0 = list.begin(first), e1 = list.end(last - 1);
+  if (touching.size() < e1 - e0) touching.resize(e1 - e0);
+  const std::size_t count = touching_entries(k.x, k.y, k.z, k.radius, list.owner_data(), list.neighbor_data(),
+                                             box, e0, e1, touching.data());
+  if constexpr (Law::has_history) {
+    // A spring lives only while its contact does.
+    std::size_t c = 0;
+    for (std::size_t e = e0; e < e1; ++e) {
+      if (c < count && touching[c] == e) ++c; else history[e] = {};
     }
-    out.fx[i] = force.x;
-    out.fy[i] = force.y;
-    out.fz[i] = force.z;
-    out.tx[i] = torque.x;
-    out.ty[i] = torque.y;
-    out.tz[i] = torque.z;
+  }
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t e = touching[c];
+    const std::size_t i = list.owner(e);
+    const std::size_t j = list.neighbor(e);
+    const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
+                 box.minimum_image(k.z[i] - k.z[j], 2)};
+    const double distance = std::sqrt(dot(d, d));
+    const ContactGeometry g = pair_geometry(d, distance, k.radius[i], k.radius[j], {k.vx[i], k.vy[i], k.vz[i]},
+                                            {k.vx[j], k.vy[j], k.vz[j]}, {k.wx[i], k.wy[i], k.wz[i]},
+                                            {k.wx[j], k.wy[j], k.wz[j]}, timestep);
+    typename Law::State scratch{};
+    typename Law::State& state = [&]() -> typename Law::State& {
+      if constexpr (Law::has_history) return history[e]; else return scratch;
+    }();
+    const ContactForce f =
+        laws[static_cast<std::size_t>(k.material[i]) * material_count + static_cast<std::size_t>(k.material[j])]
+            .evaluate(g, state);
+    out.fx[i] += f.force.x;
+    out.fy[i] += f.force.y;
+    out.fz[i] += f.force.z;
+    out.tx[i] += f.torque.x;
+    out.ty[i] += f.torque.y;
+    out.tz[i] += f.torque.z;
+    stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
   }
 }
 

@@ -4,61 +4,54 @@
 
 namespace shakebox::integrate {
 
-void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
-                const core::Box& box, const double* x_ref, const double* y_ref,
-                const double* z_ref, neighbor::DisplacementBounds& moved) noexcept {
-  const double dt = k.timestep;
-  const double kt = k.kick_translation * dt;
-  const double kr = k.kick_rotation * dt;
-  double* __restrict x = p.x.data();
-  double* __restrict y = p.y.data();
-  double* __restrict z = p.z.data();
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict vz = p.vz.data();
-  double* __restrict wx = p.wx.data();
-  double* __restrict wy = p.wy.data();
-  double* __restrict wz = p.wz.data();
-  const double* __restrict fx = p.fx.data();
-  const double* __restrict fy = p.fy.data();
-  const double* __restrict fz = p.fz.data();
-  const double* __restrict tx = p.tx.data();
-  const double* __restrict ty = p.ty.data();
-  const double* __restrict tz = p.tz.data();
-  const double* __restrict im = p.inv_mass.data();
-  const double* __restrict ii = p.inv_inertia.data();
-  // Periodic wrapping and minimum images without branches: along a closed axis the
-  // inverse length is zero and the correction vanishes.
-  double len[3], inv[3];
-  for (int a = 0; a < 3; ++a) {
-    len[a] = box.periodic[a] ? box.length[a] : 0.0;
-    inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
-  }
-  const double* __restrict r = p.radius.data();
-  const bool confine = k.confine_to_floor;
-  double lo0 = moved.lo[0], lo1 = moved.lo[1], lo2 = moved.lo[2];
-  double hi0 = moved.hi[0], hi1 = moved.hi[1], hi2 = moved.hi[2];
+namespace {
+
+struct Periodic {
+  double len[3];  // box length along a periodic axis, 0 along a closed one
+  double inv[3];  // its inverse, 0 along a closed axis
+};
+
+// The pass itself, over restrict-qualified parameters: GCC honours restrict on parameters
+// (not on locals), and without it the twenty arrays defeat its alias checks and the loop
+// runs scalar. Periodic wrapping and minimum images have no branch: along a closed axis
+// the correction is multiplied by zero.
+[[gnu::noinline]] void update_block(
+    double* __restrict x, double* __restrict y, double* __restrict z, double* __restrict vx,
+    double* __restrict vy, double* __restrict vz, double* __restrict wx, double* __restrict wy,
+    double* __restrict wz, const double* __restrict fx, const double* __restrict fy,
+    const double* __restrict fz, const double* __restrict tx, const double* __restrict ty,
+    const double* __restrict tz, const double* __restrict im, const double* __restrict ii,
+    const double* __restrict r, const double* __restrict x_ref, const double* __restrict y_ref,
+    const double* __restrict z_ref, double dt, double kt, double kr, double gx, double gy, double gz, bool confine,
+    const Periodic pb, std::size_t first, std::size_t last, double* lo, double* hi) noexcept {
+  const double z_cap = confine ? 0.0 : 1e300;  // eq. 3.28 as min(z, R + z_cap)
+  double lo0 = lo[0], lo1 = lo[1], lo2 = lo[2];
+  double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
 #pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2)
   for (std::size_t i = first; i < last; ++i) {
-    vx[i] += kt * fx[i] * im[i];
-    vy[i] += kt * fy[i] * im[i];
-    vz[i] += kt * fz[i] * im[i];
+    const double vxn = vx[i] + kt * (fx[i] * im[i] + gx);
+    const double vyn = vy[i] + kt * (fy[i] * im[i] + gy);
+    const double vzn = vz[i] + kt * (fz[i] * im[i] + gz);
+    vx[i] = vxn;
+    vy[i] = vyn;
+    vz[i] = vzn;
     wx[i] += kr * tx[i] * ii[i];
     wy[i] += kr * ty[i] * ii[i];
     wz[i] += kr * tz[i] * ii[i];
-    double xn = x[i] + dt * vx[i];
-    double yn = y[i] + dt * vy[i];
-    double zn = z[i] + dt * vz[i];
-    xn -= len[0] * std::floor(xn * inv[0]);
-    yn -= len[1] * std::floor(yn * inv[1]);
-    zn = confine && zn > r[i] ? r[i] : zn;
+    double xn = x[i] + dt * vxn;
+    double yn = y[i] + dt * vyn;
+    double zn = z[i] + dt * vzn;
+    xn -= pb.len[0] * std::floor(xn * pb.inv[0]);
+    yn -= pb.len[1] * std::floor(yn * pb.inv[1]);
+    const double cap = r[i] + z_cap;
+    zn = zn > cap ? cap : zn;
     x[i] = xn;
     y[i] = yn;
     z[i] = zn;
     double dx = xn - x_ref[i], dy = yn - y_ref[i];
     const double dz = zn - z_ref[i];
-    dx -= len[0] * std::nearbyint(dx * inv[0]);
-    dy -= len[1] * std::nearbyint(dy * inv[1]);
+    dx -= pb.len[0] * std::nearbyint(dx * pb.inv[0]);
+    dy -= pb.len[1] * std::nearbyint(dy * pb.inv[1]);
     lo0 = dx < lo0 ? dx : lo0;
     lo1 = dy < lo1 ? dy : lo1;
     lo2 = dz < lo2 ? dz : lo2;
@@ -66,24 +59,43 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
     hi1 = dy > hi1 ? dy : hi1;
     hi2 = dz > hi2 ? dz : hi2;
   }
-  moved.lo[0] = lo0; moved.lo[1] = lo1; moved.lo[2] = lo2;
-  moved.hi[0] = hi0; moved.hi[1] = hi1; moved.hi[2] = hi2;
+  lo[0] = lo0; lo[1] = lo1; lo[2] = lo2;
+  hi[0] = hi0; hi[1] = hi1; hi[2] = hi2;
+}
+
+}  // namespace
+
+void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
+                const core::Box& box, const double* x_ref, const double* y_ref,
+                const double* z_ref, neighbor::DisplacementBounds& moved) noexcept {
+  const double dt = k.timestep;
+  Periodic pb{};
+  for (int a = 0; a < 3; ++a) {
+    pb.len[a] = box.periodic[a] ? box.length[a] : 0.0;
+    pb.inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
+  }
+  update_block(p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(),
+               p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(),
+               p.tz.data(), p.inv_mass.data(), p.inv_inertia.data(), p.radius.data(), x_ref, y_ref, z_ref, dt,
+               k.kick_translation * dt, k.kick_rotation * dt, k.gravity.x, k.gravity.y, k.gravity.z,
+               k.confine_to_floor, pb, first, last, moved.lo,
+               moved.hi);
   if (k.law_vx != nullptr) {
     const double h = 0.5 * dt;
     for (std::size_t i = first; i < last; ++i) {
-      k.law_vx[i] = vx[i] + h * fx[i] * im[i];
-      k.law_vy[i] = vy[i] + h * fy[i] * im[i];
-      k.law_vz[i] = vz[i] + h * fz[i] * im[i];
+      k.law_vx[i] = p.vx[i] + h * (p.fx[i] * p.inv_mass[i] + k.gravity.x);
+      k.law_vy[i] = p.vy[i] + h * (p.fy[i] * p.inv_mass[i] + k.gravity.y);
+      k.law_vz[i] = p.vz[i] + h * (p.fz[i] * p.inv_mass[i] + k.gravity.z);
     }
   }
 }
 
-void kick(core::Particles& p, double fraction_dt, double rotation_fraction_dt, std::size_t first,
-          std::size_t last) noexcept {
+void kick(core::Particles& p, double fraction_dt, double rotation_fraction_dt, const core::Vec3& g,
+          std::size_t first, std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
-    p.vx[i] += fraction_dt * p.fx[i] * p.inv_mass[i];
-    p.vy[i] += fraction_dt * p.fy[i] * p.inv_mass[i];
-    p.vz[i] += fraction_dt * p.fz[i] * p.inv_mass[i];
+    p.vx[i] += fraction_dt * (p.fx[i] * p.inv_mass[i] + g.x);
+    p.vy[i] += fraction_dt * (p.fy[i] * p.inv_mass[i] + g.y);
+    p.vz[i] += fraction_dt * (p.fz[i] * p.inv_mass[i] + g.z);
     p.wx[i] += rotation_fraction_dt * p.tx[i] * p.inv_inertia[i];
     p.wy[i] += rotation_fraction_dt * p.ty[i] * p.inv_inertia[i];
     p.wz[i] += rotation_fraction_dt * p.tz[i] * p.inv_inertia[i];

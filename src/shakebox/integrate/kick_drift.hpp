@@ -7,12 +7,16 @@
 
 #include "shakebox/core/box.hpp"
 #include "shakebox/core/particles.hpp"
+#include "shakebox/core/vec3.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 
 namespace shakebox::integrate {
 
+// Forces hold contacts only; gravity, the same acceleration for every sphere, is added
+// here rather than summed into every force.
 struct KickDrift {
   double timestep = 0.0;         // [s]
+  core::Vec3 gravity;            // [m/s^2]
   double kick_translation = 0.0; // fraction of dt by which v is kicked with a
   double kick_rotation = 0.0;    // fraction of dt by which w is kicked with alpha
   bool confine_to_floor = false; // eq. 3.28, z = min(R, z): a non-Newtonian study switch
@@ -26,7 +30,7 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
 
 // v += fraction dt a and w += fraction dt alpha, no drift: the closing half kick of
 // velocity Verlet that makes velocities synchronous with positions.
-void kick(core::Particles& p, double fraction_dt, double rotation_fraction_dt, std::size_t first,
-          std::size_t last) noexcept;
+void kick(core::Particles& p, double fraction_dt, double rotation_fraction_dt, const core::Vec3& gravity,
+          std::size_t first, std::size_t last) noexcept;
 
 }  // namespace shakebox::integrate

@@ -8,6 +8,7 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
                        const std::vector<std::size_t>& start) {
   offsets_.assign(n + 1, 0);
   neighbors_.clear();
+  owners_.clear();
   // Particles are visited in index order so the list, and every force sum, is the same
   // whatever the binning history.
   cell_of_particle_.resize(n);
@@ -28,6 +29,7 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
         const double range = radius[i] + radius[j] + skin;
         if (dx * dx + dy * dy + dz * dz < range * range) {
           neighbors_.push_back(static_cast<std::uint32_t>(j));
+          owners_.push_back(static_cast<std::uint32_t>(i));
         }
       }
     }

@@ -23,6 +23,10 @@ class VerletList {
   [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
   [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
   [[nodiscard]] std::uint32_t neighbor(std::size_t k) const noexcept { return neighbors_[k]; }
+  // The particle whose list holds entry k.
+  [[nodiscard]] std::uint32_t owner(std::size_t k) const noexcept { return owners_[k]; }
+  [[nodiscard]] const std::uint32_t* neighbor_data() const noexcept { return neighbors_.data(); }
+  [[nodiscard]] const std::uint32_t* owner_data() const noexcept { return owners_.data(); }
   [[nodiscard]] std::size_t entries() const noexcept { return neighbors_.size(); }
   [[nodiscard]] const std::vector<std::uint32_t>& neighbors() const noexcept { return neighbors_; }
   [[nodiscard]] const std::vector<std::size_t>& offsets() const noexcept { return offsets_; }
@@ -30,11 +34,16 @@ class VerletList {
   void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
     offsets_ = std::move(offsets);
     neighbors_ = std::move(neighbors);
+    owners_.resize(neighbors_.size());
+    for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
+      for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) owners_[e] = static_cast<std::uint32_t>(i);
+    }
   }
 
  private:
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> neighbors_;
+  std::vector<std::uint32_t> owners_;
   std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
 };
 

@@ -61,6 +61,7 @@ void select_tables(Tables& out, const contact::AnyLaw& law, const ContactSetup& 
 struct alignas(64) ThreadSlot {
   neighbor::DisplacementBounds moved;
   contact::OverlapStats overlaps;
+  std::vector<std::uint32_t> touching;  // pair kernel scratch
 };
 }  // namespace
 
@@ -238,7 +239,8 @@ void Simulation::rebuild_list() {
 
 template <class Law>
 void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_t first,
-                                std::size_t last, contact::OverlapStats& stats, PhaseClock* clock,
+                                std::size_t last, contact::OverlapStats& stats,
+                                std::vector<std::uint32_t>& touching, PhaseClock* clock,
                                 PhaseTimers* timers) {
   const contact::KinematicsView view = law_view();
   const contact::ForceView out{p_.fx.data(), p_.fy.data(), p_.fz.data(),
@@ -251,9 +253,8 @@ void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_
     pair_history = pair_history_.data();
     wall_history = wall_history_.data();
   }
-  contact::pair_forces(laws.pair.data(), particle_material_count_, view, box_, list_,
-                       pair_history, settings_.timestep, p_.inv_mass.data(), settings_.gravity, first,
-                       last, out, stats);
+  contact::pair_forces(laws.pair.data(), particle_material_count_, view, box_, list_, pair_history,
+                       settings_.timestep, first, last, touching, out, stats);
   if (clock) clock->lap(timers->pairs);
   boundary::wall_forces(laws.wall.data(), particle_material_count_, wall_material_count_, planes_.data(), planes_.size(), t,
                         view, wall_history, p_.size(), settings_.timestep, first, last, out,
@@ -268,7 +269,8 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   const bool verlet = settings_.scheme == integrate::Scheme::VelocityVerlet;
   if (!forces_current_) {
     PhaseClock clock;
-    compute_forces(laws, time(), 0, n, overlaps_, &clock, &timers_);
+    std::vector<std::uint32_t> touching;
+    compute_forces(laws, time(), 0, n, overlaps_, touching, &clock, &timers_);
     forces_current_ = true;
   }
   if (steps <= 0) return;
@@ -289,6 +291,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     for (std::int64_t s = 0; s < steps; ++s) {
       integrate::KickDrift kd;
       kd.timestep = dt;
+      kd.gravity = settings_.gravity;
       kd.confine_to_floor = settings_.confine_to_floor;
       if (verlet) {
         kd.kick_translation = s == 0 ? 0.5 : 1.0;
@@ -314,10 +317,10 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         if (tid == 0) clock.lap(local.neighbor);
       }
       const double t = start_time_ + static_cast<double>(step0 + s + 1 - start_step_) * dt;
-      compute_forces(laws, t, first, last, slot.overlaps, tid == 0 ? &clock : nullptr, &local);
+      compute_forces(laws, t, first, last, slot.overlaps, slot.touching, tid == 0 ? &clock : nullptr, &local);
 #pragma omp barrier
     }
-    if (verlet) integrate::kick(p_, 0.5 * dt, 0.5 * dt, first, last);
+    if (verlet) integrate::kick(p_, 0.5 * dt, 0.5 * dt, settings_.gravity, first, last);
   }
   for (const auto& slot : slots) overlaps_.merge(slot.overlaps);
   timers_.integration += local.integration;

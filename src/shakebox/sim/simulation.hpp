@@ -102,7 +102,8 @@ class Simulation {
   void run_steps(const LawTables<Law>& laws, std::int64_t steps);
   template <class Law>
   void compute_forces(const LawTables<Law>& laws, double t, std::size_t first, std::size_t last,
-                      contact::OverlapStats& stats, PhaseClock* clock, PhaseTimers* timers);
+                      contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
+                      PhaseClock* clock, PhaseTimers* timers);
   void rebuild_list();
   void select_laws(const ContactSetup& contacts);
   Health check_health();
