@@ -19,6 +19,7 @@ LinkCells::LinkCells(const core::Box& box, double min_cell_size) : box_(box) {
     }
     counts_[a] = n;
     inv_size_[a] = 1.0 / size;
+    dedupe_ = dedupe_ || (box.periodic[a] && n < 3);
   }
 }
 
@@ -47,7 +48,7 @@ std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) cons
       }
     }
   }
-  // With fewer than three cells along a periodic axis a neighbour cell recurs.
+  if (!dedupe_) return count;
   std::sort(out, out + count);
   return static_cast<std::size_t>(std::unique(out, out + count) - out);
 }

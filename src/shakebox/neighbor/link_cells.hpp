@@ -22,7 +22,7 @@ class LinkCells {
   [[nodiscard]] std::size_t cell_of(double x, double y, double z) const noexcept;
   [[nodiscard]] std::size_t cell_count() const noexcept { return counts_[0] * counts_[1] * counts_[2]; }
   [[nodiscard]] const std::array<std::size_t, 3>& counts() const noexcept { return counts_; }
-  // Indices of the distinct cells adjacent to (and including) cell c, ascending; returns
+  // Indices of the distinct cells adjacent to (and including) cell c, in a fixed order; returns
   // their number (at most 27).
   std::size_t adjacent(std::size_t c, std::uint32_t (&out)[27]) const noexcept;
 
@@ -31,13 +31,16 @@ class LinkCells {
   void bin(const double* x, const double* y, const double* z, std::size_t n,
            std::vector<std::size_t>& order, std::vector<std::size_t>& start);
 
-  static constexpr std::size_t kMaxLayers = 8;  // z cells above which all share the top one
+  // z cells: the floor layer, one above it for spheres rolling over others, and one for
+  // everything higher, which jumping spheres reach rarely.
+  static constexpr std::size_t kMaxLayers = 3;
 
  private:
   [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;
   core::Box box_;
   std::array<std::size_t, 3> counts_{};
   std::array<double, 3> inv_size_{};
+  bool dedupe_ = false;  // fewer than three cells along a periodic axis: neighbour cells recur
   std::vector<std::size_t> cell_scratch_, fill_scratch_;  // reused: no allocation per build
 };
 

@@ -16,8 +16,14 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
     for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle_[order[k]] = c;
   }
   std::uint32_t adjacent[27];
+  std::size_t count = 0;
+  std::size_t last_cell = static_cast<std::size_t>(-1);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t count = cells.adjacent(cell_of_particle_[i], adjacent);
+    // Particles sorted by cell come in runs of the same cell: reuse its neighbourhood.
+    if (cell_of_particle_[i] != last_cell) {
+      last_cell = cell_of_particle_[i];
+      count = cells.adjacent(last_cell, adjacent);
+    }
     for (std::size_t a = 0; a < count; ++a) {
       const std::uint32_t c = adjacent[a];
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
