@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 # Debian packages the build, the figures and the tests need.
 DEBIAN_PACKAGES := cmake g++ make pkg-config libtomlplusplus-dev libcli11-dev libhdf5-dev \
-  libstb-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  libstb-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox \
+  libopenmpi-dev openmpi-bin
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: deps build demo test bench clean

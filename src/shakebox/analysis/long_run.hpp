@@ -1,0 +1,61 @@
+// Long-term behaviour (thesis 3.5.5, figs. 3.43-3.47): the stripes of a long run tracked
+// from period to period into tracks with a birth and an end, their lifetimes, and the
+// autocorrelation of the space-time density map, whose maximum the thesis reads as the
+// mean lifetime of the stripes ("around t = 100 s").
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "shakebox/analysis/stripes.hpp"
+#include "shakebox/io/json.hpp"
+
+namespace shakebox::analysis {
+
+// One stripe followed through successive stroboscopic frames. Frames are matched by
+// overlap of extents; a stripe continues into the heaviest of the stripes it overlaps
+// next if that one's heaviest predecessor is this stripe; the others are born ("split")
+// and the rest end ("merged" into a heavier one, or "dissolved" without a successor).
+struct StripeTrack {
+  double birth = 0.0, last_seen = 0.0;  // [s] first and last frame it is seen in
+  double lifetime = 0.0;                // [s] last_seen - birth + one frame spacing
+  std::string born = "birth";           // "birth", "split", or "start" (present in the first frame)
+  std::string end = "dissolved";        // "dissolved", "merged", or "end" (present in the last frame)
+  std::size_t frames = 0;
+  double mean_width = 0.0, max_mass = 0.0;  // [m], [m]
+  std::vector<double> time, center;     // [s], [m] its path
+  [[nodiscard]] bool censored() const noexcept { return born == "start" || end == "end"; }
+};
+
+// frames[k]: the stripes of frame k at time[k] (ascending), on a box of the given length.
+[[nodiscard]] std::vector<StripeTrack> track_stripes(std::span<const double> time,
+                                                     const std::vector<std::vector<Stripe>>& frames, double length);
+
+// C(lag) of the mean-removed map d(t, x) (rows on a regular time grid, NaN rows skipped):
+// sum over t, x of d(t, x) d(t + lag, x), over the pairs present, normalised to C(0) = 1.
+[[nodiscard]] std::vector<double> map_autocorrelation(const std::vector<float>& map, std::size_t rows,
+                                                      std::size_t cells, std::size_t max_lag);
+
+// The first local maximum of c after its first local minimum (c smoothed over
+// `smooth` points either side); none if c has none.
+[[nodiscard]] std::optional<std::size_t> first_maximum_after_minimum(std::span<const double> c, std::size_t smooth);
+
+struct LongRunOptions {
+  double cell_width = 5e-4;           // [m] stripe detection, as `shakebox analyze`
+  double stripe_threshold = 0.003;    // n(x)/N
+  double stripe_min_width = 4e-3;     // [m]
+  double map_cell_width = 2e-3;       // [m] cells of the autocorrelated map
+  double max_lag = 0.0;               // [s]; 0: half the run
+  double min_lifetime = 0.0;          // [s] tracks shorter than this are left out of "long-lived"; 0: 5 periods
+  bool figures = true;
+};
+
+// Reads run_dir's stroboscopic snapshots, writes long_run.json, stripe_tracks.csv,
+// density_autocorrelation.csv and the figures into out_dir, and returns long_run.json.
+io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
+                          const LongRunOptions& options);
+
+}  // namespace shakebox::analysis
