@@ -1,5 +1,6 @@
 // The command line as users meet it: bad input exits with code 2 and a message naming
 // the key, file or line, before any work; a small run writes its run directory.
+#include "../cli_runner.hpp"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -11,21 +12,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result shakebox(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("shakebox_cli_" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string(SHAKEBOX_BINARY) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream s;
-  s << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
+using shakebox::test::CliResult;
+CliResult run(const std::string& args) { return shakebox::test::run_cli(args); }
 
 fs::path write_config(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / name;
@@ -36,7 +24,7 @@ fs::path write_config(const std::string& name, const std::string& text) {
 
 TEST(Cli, UnknownKeyExitsWithTwoAndNamesKeyAndLine) {
   const auto cfg = write_config("bad_key.toml", "[system]\nparticles = 10\nradius_mx = 0.001\n");
-  const auto r = shakebox("run " + cfg.string() + " --out " + (fs::temp_directory_path() / "never").string());
+  const auto r = run("run " + cfg.string() + " --out " + (fs::temp_directory_path() / "never").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("system.radius_mx"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bad_key.toml:3"), std::string::npos) << r.err;
@@ -45,22 +33,22 @@ TEST(Cli, UnknownKeyExitsWithTwoAndNamesKeyAndLine) {
 
 TEST(Cli, ImpossibleValuesExitWithTwo) {
   const auto cfg = write_config("bad_value.toml", "[system]\nradius_min = -1.0\n");
-  const auto r = shakebox("run " + cfg.string());
+  const auto r = run("run " + cfg.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("system.radius_min"), std::string::npos) << r.err;
 }
 
 TEST(Cli, TooManyParticlesExitWithTwo) {
   const auto cfg = write_config("crowded.toml", "[system]\nparticles = 100000\n");
-  const auto r = shakebox("prepare " + cfg.string() + " --out " + (fs::temp_directory_path() / "x.h5").string());
+  const auto r = run("prepare " + cfg.string() + " --out " + (fs::temp_directory_path() / "x.h5").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("system.particles"), std::string::npos) << r.err;
 }
 
 TEST(Cli, MissingConfigAndBadFlagsExitWithTwo) {
-  EXPECT_EQ(shakebox("run /nonexistent/config.toml").code, 2);
-  EXPECT_EQ(shakebox("run --no-such-flag").code, 2);
-  const auto r = shakebox(std::string("run ") + SHAKEBOX_SOURCE_DIR + "/examples/tiny.toml --set bogus");
+  EXPECT_EQ(run("run /nonexistent/config.toml").code, 2);
+  EXPECT_EQ(run("run --no-such-flag").code, 2);
+  const auto r = run(std::string("run ") + SHAKEBOX_SOURCE_DIR + "/examples/tiny.toml --set bogus");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--set bogus"), std::string::npos) << r.err;
 }
@@ -68,7 +56,7 @@ TEST(Cli, MissingConfigAndBadFlagsExitWithTwo) {
 TEST(Cli, TinyRunWritesItsRunDirectory) {
   const fs::path out = fs::temp_directory_path() / ("shakebox_tiny_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const auto r = shakebox(std::string("run ") + SHAKEBOX_SOURCE_DIR + "/examples/tiny.toml --quiet --vtk --out " +
+  const auto r = run(std::string("run ") + SHAKEBOX_SOURCE_DIR + "/examples/tiny.toml --quiet --vtk --out " +
                           out.string() + " --set run.duration=0.25");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
@@ -80,7 +68,7 @@ TEST(Cli, TinyRunWritesItsRunDirectory) {
   for (const auto& e : fs::directory_iterator(out / "snapshots")) snapshots += e.path().extension() == ".h5";
   EXPECT_EQ(snapshots, 3u);  // t = 0 and the turning points at pi/40 and 3 pi/40 s
   // The resolved config runs again as it is.
-  const auto again = shakebox("run " + (out / "config.resolved.toml").string() + " --quiet --out " +
+  const auto again = run("run " + (out / "config.resolved.toml").string() + " --quiet --out " +
                               (out / "again").string() + " --set run.duration=0.01");
   EXPECT_EQ(again.code, 0) << again.err;
   fs::remove_all(out);

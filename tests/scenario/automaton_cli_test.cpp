@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../cli_runner.hpp"
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/image.hpp"
 #include "shakebox/io/json.hpp"
@@ -20,21 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result run_shakebox(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("shakebox_automaton_" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string(SHAKEBOX_BINARY) + " " + args + " >/dev/null 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream s;
-  s << in.rdbuf();
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
+shakebox::test::CliResult run_shakebox(const std::string& args) { return shakebox::test::run_cli(args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("shakebox_automaton_" + std::to_string(::getpid()) + "_" + name);

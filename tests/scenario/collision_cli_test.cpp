@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "../cli_runner.hpp"
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/figure.hpp"
 #include "shakebox/io/json.hpp"
@@ -19,26 +20,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
-
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("shakebox_collide_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p;
 }
 
-Run run_shakebox(const std::string& args) {
-  const fs::path out = scratch("stdout"), err = scratch("stderr");
-  const std::string cmd = std::string(SHAKEBOX_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, shakebox::io::read_text(out), shakebox::io::read_text(err)};
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+shakebox::test::CliResult run_shakebox(const std::string& args) { return shakebox::test::run_cli(args); }
 
 double number(const shakebox::io::Json& j, const char* key) {
   const auto* v = j.find(key);

@@ -1,0 +1,43 @@
+// Runs the `shakebox` program as a user would, for the command-line tests of every
+// folder: exit code, standard output and standard error.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace shakebox::test {
+
+struct CliResult {
+  int code;         // exit code, -1 if killed by a signal
+  std::string out;  // standard output
+  std::string err;  // standard error
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `shakebox ARGS` (ARGS as a shell would split them).
+inline CliResult run_cli(const std::string& args) {
+  static int calls = 0;
+  const auto stem = std::filesystem::temp_directory_path() /
+                    ("shakebox_cli_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
+  const auto out = stem.string() + ".out", err = stem.string() + ".err";
+  const std::string cmd = std::string(SHAKEBOX_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+}  // namespace shakebox::test
