@@ -396,14 +396,19 @@ Config load_config(const std::filesystem::path& file, const std::vector<std::str
   return c;
 }
 
+std::string toml_quote(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
 std::string resolved_toml(const Config& c) {
   std::ostringstream o;
   auto b = [](bool v) { return v ? "true" : "false"; };
-  auto q = [](const std::string& s) {
-    std::string out = "\"";
-    for (char ch : s) { if (ch == '"' || ch == '\\') out += '\\'; out += ch; }
-    return out + "\"";
-  };
+  auto q = [](const std::string& s) { return toml_quote(s); };
   const auto& s = c.system;
   o << "# The configuration as used, every key resolved (shakebox " << SHAKEBOX_VERSION << ").\n";
   o << "[system]\nparticles = " << s.particles << "\nbox = [" << number(s.box[0]) << ", "

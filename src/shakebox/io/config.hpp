@@ -99,6 +99,8 @@ struct Config {
 // The same from TOML text (tests, and configs that come from elsewhere).
 [[nodiscard]] Config parse_config(const std::string& toml_text, const std::string& source_name,
                                   const std::vector<std::string>& overrides = {});
+// A TOML basic string holding s: quotes and backslashes escaped (overrides, resolved files).
+[[nodiscard]] std::string toml_quote(const std::string& s);
 // Every setting as it is used, as TOML that load_config reads back to the same Config.
 [[nodiscard]] std::string resolved_toml(const Config& config);
 

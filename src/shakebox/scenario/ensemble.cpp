@@ -20,15 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void log_line(const EnsembleOptions& o, const std::string& s) {
   if (!o.quiet) std::fprintf(stderr, "ensemble: %s\n", s.c_str());
 }
@@ -89,7 +80,7 @@ EnsembleResult run_ensemble(const EnsembleOptions& o) {
     s.sample_file = samples_dir / ("sample_seed" + std::to_string(s.seed) + "_n" + std::to_string(base.system.particles) + ".h5");
     s.run_dir = fs::absolute(o.out_dir / "runs" / ("sample_" + std::to_string(k)));
     s.overrides = base_sets;
-    s.overrides.push_back("system.initial_state=" + toml_string(s.sample_file.string()));
+    s.overrides.push_back("system.initial_state=" + io::toml_quote(s.sample_file.string()));
     s.overrides.push_back("system.seed=" + std::to_string(s.seed));
     s.expected_toml = io::resolved_toml(io::load_config(o.config, s.overrides));
     s.state = point_state(s.run_dir);

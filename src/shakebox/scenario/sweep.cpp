@@ -24,15 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string padded(std::size_t k, std::size_t count) {
   const int width = count > 100 ? 3 : 2;
   char buf[16];
@@ -95,7 +86,7 @@ std::vector<SweepPoint> make_grid(const SweepOptions& o, const std::string& samp
     for (std::size_t a = 0; a < o.axes.size(); ++a) p.name += std::string("_") + padded(p.index[a], sizes[a]);
     p.dir = fs::absolute(o.out_dir / "points" / p.name);
     p.overrides = o.overrides;
-    if (!sample.empty()) p.overrides.push_back("system.initial_state=" + toml_string(sample));
+    if (!sample.empty()) p.overrides.push_back("system.initial_state=" + io::toml_quote(sample));
     if (o.duration > 0.0) p.overrides.push_back("run.duration=" + sweep_value_text(o.duration));
     for (std::size_t a = 0; a < o.axes.size(); ++a) {
       p.overrides.push_back(o.axes[a].key + "=" + sweep_value_text(p.values[a]));
