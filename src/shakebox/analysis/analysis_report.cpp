@@ -150,24 +150,7 @@ io::Json analysis_json(const AnalysisResults& r) {
   for (double c : finals) squares += (c - mean) * (c - mean);
   over["mean"] = mean;
   over["std"] = finals.size() > 1 ? std::sqrt(squares / static_cast<double>(finals.size() - 1)) : 0.0;
-  io::Json& ev = j["stripe_events"];
-  int counts[4] = {0, 0, 0, 0};
-  io::Json list = io::Json::array();
-  for (const StripeEvent& e : r.events) {
-    ++counts[static_cast<int>(e.kind)];
-    if (e.kind != StripeEvent::Kind::merge && e.kind != StripeEvent::Kind::split) continue;
-    io::Json x = io::Json::object();
-    x["time_s"] = e.time;
-    x["kind"] = to_string(e.kind);
-    x["position_m"] = e.position;
-    x["stripes"] = e.stripes;
-    list.push_back(x);
-  }
-  ev["merges"] = counts[0];
-  ev["splits"] = counts[1];
-  ev["births"] = counts[2];
-  ev["deaths"] = counts[3];
-  ev["events"] = list;
+  j["stripe_events"] = stripe_events_json(r.events, false);
 
   io::Json& msd = j["msd"];
   msd["interval"] = r.msd().empty() ? io::Json() : io::Json(r.msd().interval_name);

@@ -102,23 +102,7 @@ io::Json image_profile_json(const ImageProfileResults& r) {
     stripes.push_back(e);
   }
   j["final_stripes"] = stripes;
-  io::Json& ev = j["stripe_events"];
-  int counts[4] = {0, 0, 0, 0};
-  io::Json list = io::Json::array();
-  for (const StripeEvent& e : r.events) {
-    ++counts[static_cast<int>(e.kind)];
-    io::Json x = io::Json::object();
-    x["time_s"] = e.time;
-    x["kind"] = to_string(e.kind);
-    x["position_m"] = e.position;
-    x["stripes"] = e.stripes;
-    list.push_back(x);
-  }
-  ev["merges"] = counts[0];
-  ev["splits"] = counts[1];
-  ev["births"] = counts[2];
-  ev["deaths"] = counts[3];
-  ev["events"] = list;
+  j["stripe_events"] = stripe_events_json(r.events, true);
   j["figures"] = strings(r.figures);
   j["data_files"] = strings(r.data_files);
   j["notes"] = strings(r.notes);

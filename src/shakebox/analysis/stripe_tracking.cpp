@@ -71,4 +71,26 @@ std::optional<double> onset_time(std::span<const double> time, std::span<const i
   return std::nullopt;
 }
 
+io::Json stripe_events_json(const std::vector<StripeEvent>& events, bool all_events) {
+  io::Json ev = io::Json::object();
+  int counts[4] = {0, 0, 0, 0};
+  io::Json list = io::Json::array();
+  for (const StripeEvent& e : events) {
+    ++counts[static_cast<int>(e.kind)];
+    if (!all_events && e.kind != StripeEvent::Kind::merge && e.kind != StripeEvent::Kind::split) continue;
+    io::Json x = io::Json::object();
+    x["time_s"] = e.time;
+    x["kind"] = to_string(e.kind);
+    x["position_m"] = e.position;
+    x["stripes"] = e.stripes;
+    list.push_back(x);
+  }
+  ev["merges"] = counts[0];
+  ev["splits"] = counts[1];
+  ev["births"] = counts[2];
+  ev["deaths"] = counts[3];
+  ev["events"] = list;
+  return ev;
+}
+
 }  // namespace shakebox::analysis

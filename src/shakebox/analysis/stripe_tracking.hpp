@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shakebox/analysis/stripes.hpp"
+#include "shakebox/io/json.hpp"
 
 namespace shakebox::analysis {
 
@@ -22,6 +23,10 @@ struct StripeEvent {
 };
 
 [[nodiscard]] std::string to_string(StripeEvent::Kind kind);
+
+// The "stripe_events" object of analysis.json: counts of each kind, and the events
+// listed (merges and splits only, or every event when all_events).
+[[nodiscard]] io::Json stripe_events_json(const std::vector<StripeEvent>& events, bool all_events);
 
 // True if the extents [begin, end) of a and b (each possibly wrapping) share a length.
 [[nodiscard]] bool stripes_overlap(const Stripe& a, const Stripe& b, double length);
