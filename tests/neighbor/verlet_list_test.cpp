@@ -83,3 +83,47 @@ TEST(DisplacementBounds, RelativeDisplacementsSpanTheBox) {
   neighbor::DisplacementBounds empty;
   EXPECT_EQ(empty.diagonal_squared(), 0.0);
 }
+
+// Threads build the list in blocks (collect_rows, resize, place_rows): any split must give
+// exactly the list built at once, entry for entry, so that force sums keep their order.
+TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
+  core::Box box;
+  box.length = {0.02, 0.008, 0.004};
+  box.periodic = {true, false, false};
+  const std::size_t n = 700;
+  const double skin = 2e-4;
+  core::Rng rng(17);
+  std::vector<double> x(n), y(n), z(n), r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = rng.uniform(0, box.length[0]);
+    y[i] = rng.uniform(0, box.length[1]);
+    z[i] = rng.uniform(0, box.length[2]);
+    r[i] = rng.uniform(2.5e-4, 5e-4);
+  }
+  neighbor::LinkCells cells(box, 2 * 5e-4 + skin);
+  std::vector<std::size_t> order, start;
+  cells.bin(x.data(), y.data(), z.data(), n, order, start);
+  neighbor::VerletList whole;
+  whole.build(cells, box, x.data(), y.data(), z.data(), r.data(), n, skin, order, start);
+
+  const std::size_t bounds[] = {0, 1, 250, 251, 700};  // uneven, one block of a single particle
+  neighbor::VerletList blocks;
+  blocks.index_cells(order, start, n);
+  std::vector<neighbor::VerletRows> rows(4);
+  for (std::size_t b = 0; b < 4; ++b) {
+    blocks.collect_rows(cells, box, x.data(), y.data(), z.data(), r.data(), skin, order, start, bounds[b],
+                        bounds[b + 1], rows[b]);
+  }
+  std::size_t total = 0;
+  for (const auto& part : rows) total += part.entries();
+  blocks.resize(n, total);
+  std::size_t base = 0;
+  for (std::size_t b = 0; b < 4; ++b) {
+    blocks.place_rows(rows[b], bounds[b], base);
+    base += rows[b].entries();
+  }
+  ASSERT_GT(whole.entries(), n);
+  EXPECT_EQ(blocks.offsets(), whole.offsets());
+  EXPECT_EQ(blocks.neighbors(), whole.neighbors());
+  for (std::size_t e = 0; e < whole.entries(); ++e) ASSERT_EQ(blocks.owner(e), whole.owner(e)) << e;
+}

@@ -20,11 +20,12 @@ seed = 5
 [shaking]
 amplitude = 0.025
 angular_frequency = 30.0
-[prepare]
-settling_time = 0.01
+[prepare]   # two layers barely settled: spheres still fall past each other, so lists rebuild
+layers = 2
+settling_time = 0.002
 [neighbor]
 sort_every = 1
-skin = 2.0e-5
+skin = 4.0e-6
 )";
 
 io::Snapshot run(int threads, const std::string& tangential = "haff-werner") {

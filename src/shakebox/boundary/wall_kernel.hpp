@@ -3,7 +3,10 @@
 // sphere touches the floor at every step, so this loop runs over all particles.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "shakebox/boundary/plane.hpp"
 #include "shakebox/contact/contact_geometry.hpp"
@@ -11,6 +14,34 @@
 #include "shakebox/contact/law.hpp"
 
 namespace shakebox::boundary {
+
+// Where a plane is at the step's time (its sine and cosine taken once per step), and
+// which particles of the block it can touch: sorted indices in [candidates,
+// candidates_end), or every particle when candidates is null.
+struct PlaneAt {
+  Vec3 origin;    // [m]
+  Vec3 velocity;  // [m/s]
+  const std::uint32_t* candidates = nullptr;
+  const std::uint32_t* candidates_end = nullptr;
+};
+
+[[nodiscard]] inline PlaneAt plane_at(const Plane& plane, double time) noexcept {
+  return {plane.origin_at(time), plane.velocity_at(time), nullptr, nullptr};
+}
+
+// The same plane with its candidates narrowed to particles [first, last).
+[[nodiscard]] inline PlaneAt restricted(PlaneAt at, std::size_t first, std::size_t last) noexcept {
+  if (at.candidates == nullptr) return at;
+  at.candidates = std::lower_bound(at.candidates, at.candidates_end, first);
+  at.candidates_end = std::lower_bound(at.candidates, at.candidates_end, last);
+  return at;
+}
+
+// Whether wall_forces evaluates the plane for every particle without a branch.
+[[nodiscard]] inline bool takes_dense_loop(const Plane& plane, bool law_has_history,
+                                           std::size_t particle_material_count) noexcept {
+  return plane.mostly_in_contact && !law_has_history && particle_material_count == 1;
+}
 
 // laws[material * wall_material_count + plane.material]; history: one slot per particle
 // per plane, plane-major (history[w * n + i]), used only by laws with history.
@@ -49,7 +80,8 @@ template <class Law>
 }
 
 // Largest overlap with a plane, absolute and relative to R, over a block: a pass of its
-// own, since a max reduction in the force loop would keep it from vectorising.
+// own, since a max reduction in the force loop keeps it from vectorising (even an
+// explicit `omp simd reduction` there makes the loop three times slower).
 [[gnu::noinline]] inline void wall_overlap_stats(double ox, double oy, double oz, double nx, double ny, double nz,
                                const double* __restrict x, const double* __restrict y,
                                const double* __restrict z, const double* __restrict radius,
@@ -70,12 +102,12 @@ template <class Law>
 // evaluated, with its overlap clamped at zero and the result masked, so the loop has
 // no branch and vectorises.
 template <class Law>
-void dense_wall_forces(const Law* laws, const Plane& plane,
-                       double time, const contact::KinematicsView& k, double timestep,
-                       std::size_t first, std::size_t last, const contact::ForceView& out,
+void dense_wall_forces(const Law* laws, const Plane& plane, const PlaneAt& at,
+                       const contact::KinematicsView& k, double timestep, std::size_t first,
+                       std::size_t last, const contact::ForceView& out,
                        contact::OverlapStats& stats) noexcept {
-  const Vec3 origin = plane.origin_at(time);
-  const Vec3 wall_velocity = plane.velocity_at(time);
+  const Vec3 origin = at.origin;
+  const Vec3 wall_velocity = at.velocity;
   const Vec3 n = plane.normal;
   const auto wm = static_cast<std::size_t>(plane.material);
   wall_overlap_stats(origin.x, origin.y, origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last, stats);
@@ -84,51 +116,79 @@ void dense_wall_forces(const Law* laws, const Plane& plane,
                   k.wz, k.radius, out.fx, out.fy, out.fz, out.tx, out.ty, out.tz, first, last);
 }
 
+// One particle against one plane, through the general (branching) path.
+template <class Law>
+inline void plane_contact(const Law* laws, std::size_t wall_material_count, const Plane& plane,
+                          const PlaneAt& at, const contact::KinematicsView& k,
+                          typename Law::State* history, double timestep, std::size_t i,
+                          const contact::ForceView& out, contact::OverlapStats& stats) noexcept {
+  const Vec3 n = plane.normal;
+  const double height =
+      (k.x[i] - at.origin.x) * n.x + (k.y[i] - at.origin.y) * n.y + (k.z[i] - at.origin.z) * n.z;
+  const double r = k.radius[i];
+  if (height >= r) {
+    if constexpr (Law::has_history) history[i] = {};
+    return;
+  }
+  const contact::ContactGeometry g = contact::wall_geometry(
+      n, height, r, {k.vx[i], k.vy[i], k.vz[i]}, {k.wx[i], k.wy[i], k.wz[i]}, at.velocity, timestep);
+  typename Law::State scratch{};
+  typename Law::State& state = [&]() -> typename Law::State& {
+    if constexpr (Law::has_history) return history[i]; else return scratch;
+  }();
+  const Law& law = laws[static_cast<std::size_t>(k.material[i]) * wall_material_count +
+                        static_cast<std::size_t>(plane.material)];
+  const contact::ContactForce c = law.evaluate(g, state);
+  out.fx[i] += c.force.x;
+  out.fy[i] += c.force.y;
+  out.fz[i] += c.force.z;
+  out.tx[i] += c.torque.x;
+  out.ty[i] += c.torque.y;
+  out.tz[i] += c.torque.z;
+  stats.include(g.overlap, r);
+}
+
+// Adds the planes' contacts to the forces of particles [first, last). at[w] says where
+// plane w is and which particles it can touch (candidates within [first, last)).
+template <class Law>
+void wall_forces(const Law* laws, std::size_t particle_material_count,
+                 std::size_t wall_material_count, const Plane* planes, const PlaneAt* at,
+                 std::size_t plane_count, const contact::KinematicsView& k,
+                 typename Law::State* history, std::size_t particle_count, double timestep,
+                 std::size_t first, std::size_t last, const contact::ForceView& out,
+                 contact::OverlapStats& stats) noexcept {
+  for (std::size_t w = 0; w < plane_count; ++w) {
+    const Plane& plane = planes[w];
+    if (takes_dense_loop(plane, Law::has_history, particle_material_count)) {
+      if constexpr (!Law::has_history) dense_wall_forces(laws, plane, at[w], k, timestep, first, last, out, stats);
+      continue;
+    }
+    typename Law::State* plane_history = nullptr;
+    if constexpr (Law::has_history) plane_history = history + w * particle_count;
+    if (at[w].candidates != nullptr) {
+      for (const std::uint32_t* c = at[w].candidates; c != at[w].candidates_end; ++c) {
+        plane_contact(laws, wall_material_count, plane, at[w], k, plane_history, timestep, *c, out, stats);
+      }
+    } else {
+      for (std::size_t i = first; i < last; ++i) {
+        plane_contact(laws, wall_material_count, plane, at[w], k, plane_history, timestep, i, out, stats);
+      }
+    }
+  }
+}
+
+// The same with every particle visited and the planes placed at `time`.
 template <class Law>
 void wall_forces(const Law* laws, std::size_t particle_material_count,
                  std::size_t wall_material_count, const Plane* planes,
                  std::size_t plane_count, double time, const contact::KinematicsView& k,
                  typename Law::State* history, std::size_t particle_count, double timestep,
                  std::size_t first, std::size_t last, const contact::ForceView& out,
-                 contact::OverlapStats& stats) noexcept {
-  for (std::size_t w = 0; w < plane_count; ++w) {
-    const Plane& plane = planes[w];
-    if constexpr (!Law::has_history) {
-      if (plane.mostly_in_contact && particle_material_count == 1) {
-        dense_wall_forces(laws, plane, time, k, timestep, first, last, out, stats);
-        continue;
-      }
-    }
-    const Vec3 origin = plane.origin_at(time);
-    const Vec3 wall_velocity = plane.velocity_at(time);
-    const Vec3 n = plane.normal;
-    for (std::size_t i = first; i < last; ++i) {
-      const double height =
-          (k.x[i] - origin.x) * n.x + (k.y[i] - origin.y) * n.y + (k.z[i] - origin.z) * n.z;
-      const double r = k.radius[i];
-      if (height >= r) {
-        if constexpr (Law::has_history) history[w * particle_count + i] = {};
-        continue;
-      }
-      const contact::ContactGeometry g = contact::wall_geometry(
-          n, height, r, {k.vx[i], k.vy[i], k.vz[i]}, {k.wx[i], k.wy[i], k.wz[i]}, wall_velocity,
-          timestep);
-      typename Law::State scratch{};
-      typename Law::State& state = [&]() -> typename Law::State& {
-        if constexpr (Law::has_history) return history[w * particle_count + i]; else return scratch;
-      }();
-      const Law& law = laws[static_cast<std::size_t>(k.material[i]) * wall_material_count +
-                            static_cast<std::size_t>(plane.material)];
-      const contact::ContactForce c = law.evaluate(g, state);
-      out.fx[i] += c.force.x;
-      out.fy[i] += c.force.y;
-      out.fz[i] += c.force.z;
-      out.tx[i] += c.torque.x;
-      out.ty[i] += c.torque.y;
-      out.tz[i] += c.torque.z;
-      stats.include(g.overlap, r);
-    }
-  }
+                 contact::OverlapStats& stats) {
+  std::vector<PlaneAt> at;
+  for (std::size_t w = 0; w < plane_count; ++w) at.push_back(plane_at(planes[w], time));
+  wall_forces(laws, particle_material_count, wall_material_count, planes, at.data(), plane_count, k,
+              history, particle_count, timestep, first, last, out, stats);
 }
 
 }  // namespace shakebox::boundary

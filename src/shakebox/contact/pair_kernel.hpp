@@ -28,21 +28,24 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                              std::size_t first, std::size_t last,
                              std::uint32_t* __restrict touching) noexcept;
 
-// Sets the block's forces and torques to the sum of its pair contacts. touching is
-// scratch space, grown only when the list grows.
+// Sets the block's forces and torques to the sum of its pair contacts, or adds that sum
+// to them (accumulate: the update pass left them at zero). touching is scratch space,
+// grown only when the list grows.
 template <class Law>
 void pair_forces(const Law* laws, std::size_t material_count, const KinematicsView& k,
                  const core::Box& box, const neighbor::VerletList& list,
                  typename Law::State* history, double timestep, std::size_t first,
                  std::size_t last, std::vector<std::uint32_t>& touching, const ForceView& out,
-                 OverlapStats& stats) {
-  for (std::size_t i = first; i < last; ++i) {
-    out.fx[i] = 0.0;
-    out.fy[i] = 0.0;
-    out.fz[i] = 0.0;
-    out.tx[i] = 0.0;
-    out.ty[i] = 0.0;
-    out.tz[i] = 0.0;
+                 OverlapStats& stats, bool accumulate = false) {
+  if (!accumulate) {
+    for (std::size_t i = first; i < last; ++i) {
+      out.fx[i] = 0.0;
+      out.fy[i] = 0.0;
+      out.fz[i] = 0.0;
+      out.tx[i] = 0.0;
+      out.ty[i] = 0.0;
+      out.tz[i] = 0.0;
+    }
   }
   if (first >= last) return;
   const std::size_t e0 = list.begin(first), e1 = list.end(last - 1);

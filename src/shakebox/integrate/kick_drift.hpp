@@ -22,6 +22,9 @@ struct KickDrift {
   bool confine_to_floor = false; // eq. 3.28, z = min(R, z): a non-Newtonian study switch
   // Thesis scheme only: where the laws' velocity v + dt/2 a (eq. 3.27) goes; else null.
   double *law_vx = nullptr, *law_vy = nullptr, *law_vz = nullptr;
+  // Zero forces and torques once used, in the same pass: the next contact pass then adds
+  // onto them, and no separate clearing pass streams six arrays again.
+  bool clear_forces = false;
 };
 
 void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,

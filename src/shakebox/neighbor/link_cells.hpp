@@ -1,8 +1,8 @@
 // Link cells (thesis 3.5.1): the box is cut into cells at least one interaction range
 // wide, so that contacts are sought only in a particle's own and the 26 adjacent cells.
 // Along a non-periodic axis coordinates outside the grid are clamped into its edge cells,
-// which keeps every contact findable; so the grid covers only the lowest few cells in z
-// (a submonolayer lives there) and everything higher shares the top cell.
+// which keeps every contact findable; so the grid has a single layer in z (see
+// kMaxLayers): a submonolayer lives there, and higher spheres share its columns.
 #pragma once
 
 #include <array>
@@ -31,9 +31,10 @@ class LinkCells {
   void bin(const double* x, const double* y, const double* z, std::size_t n,
            std::vector<std::size_t>& order, std::vector<std::size_t>& start);
 
-  // z cells: the floor layer, one above it for spheres rolling over others, and one for
-  // everything higher, which jumping spheres reach rarely.
-  static constexpr std::size_t kMaxLayers = 3;
+  // One z layer: a submonolayer's spheres all lie within a cell's height of the floor,
+  // and the rare jumping sphere costs less in their column than 18 mostly empty cells
+  // above every sphere would (measured: 5 % of the whole step in the stripe regime).
+  static constexpr std::size_t kMaxLayers = 1;
 
  private:
   [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;

@@ -1,29 +1,38 @@
 #include "shakebox/neighbor/verlet_list.hpp"
 
+#include <algorithm>
+
 namespace shakebox::neighbor {
 
-void VerletList::build(const LinkCells& cells, const core::Box& box, const double* x,
-                       const double* y, const double* z, const double* radius, std::size_t n,
-                       double skin, const std::vector<std::size_t>& order,
-                       const std::vector<std::size_t>& start) {
-  offsets_.assign(n + 1, 0);
-  neighbors_.clear();
-  owners_.clear();
-  // Particles are visited in index order so the list, and every force sum, is the same
-  // whatever the binning history.
+void VerletList::index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
+                             std::size_t n) {
   cell_of_particle_.resize(n);
   for (std::size_t c = 0; c + 1 < start.size(); ++c) {
     for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle_[order[k]] = c;
   }
+}
+
+void VerletList::collect_rows(const LinkCells& cells, const core::Box& box, const double* x,
+                              const double* y, const double* z, const double* radius, double skin,
+                              const std::vector<std::size_t>& order,
+                              const std::vector<std::size_t>& start, std::size_t first,
+                              std::size_t last, VerletRows& out) const {
+  out.row_end.resize(last - first);
+  std::size_t count_in_block = 0;  // out.neighbors is grown ahead and only its head used
+  // Particles are visited in index order so the list, and every force sum, is the same
+  // whatever the binning history.
   std::uint32_t adjacent[27];
   std::size_t count = 0;
   std::size_t last_cell = static_cast<std::size_t>(-1);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     // Particles sorted by cell come in runs of the same cell: reuse its neighbourhood.
     if (cell_of_particle_[i] != last_cell) {
       last_cell = cell_of_particle_[i];
       count = cells.adjacent(last_cell, adjacent);
     }
+    std::size_t candidates = 0;
+    for (std::size_t a = 0; a < count; ++a) candidates += start[adjacent[a] + 1] - start[adjacent[a]];
+    if (out.neighbors.size() < count_in_block + candidates) out.neighbors.resize(2 * (count_in_block + candidates));
     for (std::size_t a = 0; a < count; ++a) {
       const std::uint32_t c = adjacent[a];
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
@@ -33,14 +42,45 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
         const double dy = box.minimum_image(y[i] - y[j], 1);
         const double dz = box.minimum_image(z[i] - z[j], 2);
         const double range = radius[i] + radius[j] + skin;
-        if (dx * dx + dy * dy + dz * dz < range * range) {
-          neighbors_.push_back(static_cast<std::uint32_t>(j));
-          owners_.push_back(static_cast<std::uint32_t>(i));
-        }
+        // Branch-free append: about half the candidates are in range, a branch on it
+        // would be mispredicted as often.
+        out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);
+        count_in_block += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
       }
     }
-    offsets_[i + 1] = neighbors_.size();
+    out.row_end[i - first] = count_in_block;
   }
+}
+
+void VerletList::resize(std::size_t n, std::size_t entries) {
+  offsets_.resize(n + 1);
+  offsets_[n] = entries;
+  neighbors_.resize(entries);
+  owners_.resize(entries);
+}
+
+void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size_t base) noexcept {
+  const std::size_t used = rows.entries();
+  std::copy(rows.neighbors.begin(), rows.neighbors.begin() + static_cast<std::ptrdiff_t>(used),
+            neighbors_.begin() + static_cast<std::ptrdiff_t>(base));
+  // Only the block's own slots are written (its rows' beginnings, not the end of its last
+  // row, which is where the next block begins), so blocks can be placed at the same time.
+  std::size_t e = base;
+  for (std::size_t k = 0; k < rows.row_end.size(); ++k) {
+    offsets_[first + k] = e;
+    const std::size_t end = base + rows.row_end[k];
+    for (; e < end; ++e) owners_[e] = static_cast<std::uint32_t>(first + k);
+  }
+}
+
+void VerletList::build(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
+                       const double* z, const double* radius, std::size_t n, double skin,
+                       const std::vector<std::size_t>& order, const std::vector<std::size_t>& start) {
+  index_cells(order, start, n);
+  VerletRows rows;
+  collect_rows(cells, box, x, y, z, radius, skin, order, start, 0, n, rows);
+  resize(n, rows.entries());
+  place_rows(rows, 0, 0);
 }
 
 }  // namespace shakebox::neighbor

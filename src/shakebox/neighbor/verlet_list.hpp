@@ -13,12 +13,33 @@
 
 namespace shakebox::neighbor {
 
+// The rows of a block of particles, collected by one thread while others collect theirs.
+struct VerletRows {
+  std::vector<std::uint32_t> neighbors;  // the first entries() are the rows, the rest scratch
+  std::vector<std::size_t> row_end;      // cumulative entry count after each particle of the block
+  [[nodiscard]] std::size_t entries() const noexcept { return row_end.empty() ? 0 : row_end.back(); }
+};
+
 class VerletList {
  public:
   // Builds the list of particles binned by `cells` (order/start from LinkCells::bin).
   void build(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
              const double* z, const double* radius, std::size_t n, double skin,
              const std::vector<std::size_t>& order, const std::vector<std::size_t>& start);
+
+  // build() in parts, so that threads share it and the list is the same for any split:
+  // index_cells once; collect_rows for blocks [first, last) covering 0..n, in parallel;
+  // resize once for the total; place_rows each block at its base entry, in parallel.
+  void index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
+                   std::size_t n);
+  void collect_rows(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
+                    const double* z, const double* radius, double skin,
+                    const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
+                    std::size_t first, std::size_t last, VerletRows& out) const;
+  void resize(std::size_t n, std::size_t entries);
+  // Writes entries base... and the beginnings of rows first...; a row's end, the next
+  // row's beginning, may belong to another block: read it only once all are placed.
+  void place_rows(const VerletRows& rows, std::size_t first, std::size_t base) noexcept;
 
   [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
   [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
@@ -48,8 +69,9 @@ class VerletList {
 };
 
 // Rebuild criterion. For any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c|; with c
-// the centre of the bounding box of all displacements since the build, no pair can have
-// closed the skin while that box's diagonal is shorter than the skin. A layer carried as
+// the centre of the bounding box of the particles' present displacements from where the
+// list was built, no pair can have closed the skin while that box's diagonal is shorter
+// than the skin. Only present positions matter, so the box is taken anew each step. A layer carried as
 // a whole by the tray therefore keeps its list. Min and max are exact in any order, so
 // the decision is the same for any thread count.
 struct DisplacementBounds {

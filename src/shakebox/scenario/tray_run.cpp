@@ -171,30 +171,35 @@ int resolve_threads(int requested, const io::Config& c) {
   return std::max(1, omp_get_num_procs());
 }
 
+std::optional<GivenState> given_initial_state(const io::Config& c) {
+  if (!c.particle.empty()) {
+    return GivenState{explicit_particles(c),
+                      format("initial state: %g spheres from [[particle]] tables", static_cast<double>(c.particle.size()))};
+  }
+  if (c.system.initial_state.empty()) return std::nullopt;
+  GivenState g;
+  try {
+    g.snapshot = io::read_h5md(c.system.initial_state);
+  } catch (const io::SnapshotError& e) {
+    throw core::InputError(std::string("system.initial_state: ") + e.what());
+  }
+  if (static_cast<int>(g.snapshot.size()) != c.system.particles) {
+    throw core::InputError("system.initial_state: " + c.system.initial_state + " holds " +
+                           std::to_string(g.snapshot.size()) + " particles, system.particles is " +
+                           std::to_string(c.system.particles));
+  }
+  g.note = "initial state: " + c.system.initial_state;
+  return g;
+}
+
 RunResult run_tray(const io::Config& c, const RunOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const int threads = resolve_threads(o.threads, c);
   // Everything that can be refused is checked before the run directory is touched.
-  io::Snapshot initial;
-  std::string initial_note;
-  if (!c.particle.empty()) {
-    initial = explicit_particles(c);
-    initial_note = format("initial state: %g spheres from [[particle]] tables", static_cast<double>(c.particle.size()));
-  } else if (!c.system.initial_state.empty()) {
-    try {
-      initial = io::read_h5md(c.system.initial_state);
-    } catch (const io::SnapshotError& e) {
-      throw core::InputError(std::string("system.initial_state: ") + e.what());
-    }
-    if (static_cast<int>(initial.size()) != c.system.particles) {
-      throw core::InputError("system.initial_state: " + c.system.initial_state + " holds " +
-                             std::to_string(initial.size()) + " particles, system.particles is " +
-                             std::to_string(c.system.particles));
-    }
-    initial_note = "initial state: " + c.system.initial_state;
-  } else {
-    (void)lattice_sample(c);  // refuses a sample that does not fit
-  }
+  const std::optional<GivenState> given = given_initial_state(c);
+  if (!given) (void)lattice_sample(c);  // refuses a sample that does not fit
+  io::Snapshot initial = given ? given->snapshot : io::Snapshot{};
+  const std::string initial_note = given ? given->note : std::string();
   fs::create_directories(o.out_dir / "snapshots");
   RunLog log(o.out_dir / "run.log", o.quiet);
   io::write_text_atomic(o.out_dir / "config.resolved.toml", io::resolved_toml(c));

@@ -6,10 +6,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "shakebox/io/config.hpp"
+#include "shakebox/io/snapshot.hpp"
 
 namespace shakebox::scenario {
 
@@ -45,5 +47,14 @@ struct RunResult {
 
 // The thread count a run uses: explicit, then run.threads, then all cores.
 [[nodiscard]] int resolve_threads(int requested, const io::Config& config);
+
+// The state a config starts from when it names one ([[particle]] tables or
+// system.initial_state), with a line for the log; nullopt when a sample must be
+// prepared. Throws core::InputError for a file that cannot be read or does not fit.
+struct GivenState {
+  io::Snapshot snapshot;
+  std::string note;
+};
+[[nodiscard]] std::optional<GivenState> given_initial_state(const io::Config& config);
 
 }  // namespace shakebox::scenario

@@ -57,12 +57,6 @@ void select_tables(Tables& out, const contact::AnyLaw& law, const ContactSetup& 
   }
 }
 
-// Per-thread scratch on its own cache line, so threads never share a written line.
-struct alignas(64) ThreadSlot {
-  neighbor::DisplacementBounds moved;
-  contact::OverlapStats overlaps;
-  std::vector<std::uint32_t> touching;  // pair kernel scratch
-};
 }  // namespace
 
 Simulation::Simulation(core::Particles particles, const core::Box& box,
@@ -136,6 +130,7 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   overlaps_.max_overlap = st.max_overlap;
   overlaps_.max_fraction = st.max_overlap_fraction;
   timers_ = st.timers;
+  track_planes();
 }
 
 void Simulation::select_laws(const ContactSetup& contacts) {
@@ -178,6 +173,10 @@ std::array<std::size_t, 2> Simulation::block(int thread, int threads) const noex
   return {n * t / nt, n * (t + 1) / nt};
 }
 
+contact::ForceView Simulation::force_view() noexcept {
+  return {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
+}
+
 contact::KinematicsView Simulation::law_view() const noexcept {
   const bool thesis = settings_.scheme == integrate::Scheme::Thesis;
   return {p_.x.data(), p_.y.data(), p_.z.data(),
@@ -187,79 +186,147 @@ contact::KinematicsView Simulation::law_view() const noexcept {
 }
 
 void Simulation::rebuild_list() {
+  if (slots_.empty()) slots_.resize(1);
+  const std::size_t n = p_.size();
+  rebuild_begin();
+  rebuild_rows(slots_[0], 0, n);
+  rebuild_size(1);
+  rebuild_place(slots_[0], 0, n);
+  rebuild_end();
+}
+
+void Simulation::rebuild_begin() {
   const std::size_t n = p_.size();
   cells_.bin(p_.x.data(), p_.y.data(), p_.z.data(), n, bin_order_, bin_start_);
-  const bool sort = settings_.sort_every > 0 && list_builds_ % settings_.sort_every == 0;
-  // new index k held old index order[k]; identity when not sorting.
-  std::vector<std::size_t> order;
-  if (sort) {
-    order = bin_order_;
-    p_.permute(order);
+  sorted_ = settings_.sort_every > 0 && list_builds_ % settings_.sort_every == 0;
+  if (sorted_) {
+    sort_order_ = bin_order_;
+    p_.permute(sort_order_);
     auto permute_array = [&](std::vector<double>& a) {
       if (a.empty()) return;
-      std::vector<double> b(n);
-      for (std::size_t k = 0; k < n; ++k) b[k] = a[order[k]];
-      a.swap(b);
+      permute_scratch_.resize(n);
+      for (std::size_t k = 0; k < n; ++k) permute_scratch_[k] = a[sort_order_[k]];
+      a.swap(permute_scratch_);
     };
     permute_array(law_vx_);
     permute_array(law_vy_);
     permute_array(law_vz_);
     if (has_history_) {
-      auto old = wall_history_;
+      new_history_ = wall_history_;
       for (std::size_t w = 0; w < planes_.size(); ++w) {
-        for (std::size_t k = 0; k < n; ++k) wall_history_[w * n + k] = old[w * n + order[k]];
+        for (std::size_t k = 0; k < n; ++k) wall_history_[w * n + k] = new_history_[w * n + sort_order_[k]];
       }
     }
     std::iota(bin_order_.begin(), bin_order_.end(), std::size_t{0});
   }
-  neighbor::VerletList old_list;
-  if (has_history_) old_list = list_;
-  list_.build(cells_, box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(), n,
-              settings_.skin, bin_order_, bin_start_);
+  // The old list is kept only to carry contact springs over; swapping reuses its storage.
+  if (has_history_) std::swap(old_list_, list_);
+  list_.index_cells(bin_order_, bin_start_, n);
+  x_ref_.resize(n);
+  y_ref_.resize(n);
+  z_ref_.resize(n);
+}
+
+void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last) {
+  list_.collect_rows(cells_, box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(),
+                     settings_.skin, bin_order_, bin_start_, first, last, slot.rows);
+}
+
+void Simulation::rebuild_size(int team) {
+  std::size_t entries = 0;
+  for (int t = 0; t < team; ++t) {
+    ThreadSlot& slot = slots_[static_cast<std::size_t>(t)];
+    slot.row_base = entries;
+    entries += slot.rows.entries();
+  }
+  list_.resize(p_.size(), entries);
+  if (has_history_) new_history_.assign(entries, {});
+}
+
+void Simulation::rebuild_place(const ThreadSlot& slot, std::size_t first, std::size_t last) {
+  list_.place_rows(slot.rows, first, slot.row_base);
   if (has_history_) {
     // Carry each contact's spring over to the new list, matching partners by old index.
-    std::vector<contact::TangentialCundallStrack::State> history(list_.entries());
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t oi = sort ? order[i] : i;
-      for (std::size_t e = list_.begin(i); e < list_.end(i); ++e) {
-        const std::size_t oj = sort ? order[list_.neighbor(e)] : list_.neighbor(e);
-        if (oi + 1 >= old_list.offsets().size()) continue;
-        for (std::size_t f = old_list.begin(oi); f < old_list.end(oi); ++f) {
-          if (old_list.neighbor(f) == oj) { history[e] = pair_history_[f]; break; }
+    const std::size_t old_rows = old_list_.offsets().size();
+    // Row bounds from the block's own rows: the list's end of the block's last row is
+    // another thread's to write.
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t oi = sorted_ ? sort_order_[i] : i;
+      if (oi + 1 >= old_rows) continue;
+      const std::size_t k = i - first;
+      const std::size_t row_begin = slot.row_base + (k == 0 ? 0 : slot.rows.row_end[k - 1]);
+      const std::size_t row_end = slot.row_base + slot.rows.row_end[k];
+      for (std::size_t e = row_begin; e < row_end; ++e) {
+        const std::size_t oj = sorted_ ? sort_order_[list_.neighbor(e)] : list_.neighbor(e);
+        for (std::size_t f = old_list_.begin(oi); f < old_list_.end(oi); ++f) {
+          if (old_list_.neighbor(f) == oj) { new_history_[e] = pair_history_[f]; break; }
         }
       }
     }
-    pair_history_.swap(history);
   }
-  x_ref_ = p_.x;
-  y_ref_ = p_.y;
-  z_ref_ = p_.z;
+  std::copy(p_.x.begin() + first, p_.x.begin() + last, x_ref_.begin() + first);
+  std::copy(p_.y.begin() + first, p_.y.begin() + last, y_ref_.begin() + first);
+  std::copy(p_.z.begin() + first, p_.z.begin() + last, z_ref_.begin() + first);
+}
+
+void Simulation::rebuild_end() {
+  if (has_history_) pair_history_.swap(new_history_);
+  track_planes();
+  if (has_history_) {
+    // A sphere that is no candidate of a plane cannot be touching it.
+    const std::size_t n = p_.size();
+    for (std::size_t w = 0; w < planes_.size(); ++w) {
+      if (!plane_candidates_.tracked(w)) continue;
+      const auto& c = plane_candidates_.of(w);
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (k < c.size() && c[k] == i) ++k; else wall_history_[w * n + i] = {};
+      }
+    }
+  }
   ++list_builds_;
 }
 
 template <class Law>
-void Simulation::compute_forces(const LawTables<Law>& laws, double t, std::size_t first,
-                                std::size_t last, contact::OverlapStats& stats,
-                                std::vector<std::uint32_t>& touching, PhaseClock* clock,
-                                PhaseTimers* timers) {
-  const contact::KinematicsView view = law_view();
-  const contact::ForceView out{p_.fx.data(), p_.fy.data(), p_.fz.data(),
-                               p_.tx.data(), p_.ty.data(), p_.tz.data()};
-  using State = typename Law::State;
-  State* pair_history = nullptr;
-  State* wall_history = nullptr;
-  if constexpr (Law::has_history) {
-    static_assert(std::is_same_v<State, contact::TangentialCundallStrack::State>);
-    pair_history = pair_history_.data();
-    wall_history = wall_history_.data();
+void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last,
+                            contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
+                            bool accumulate) {
+  typename Law::State* history = nullptr;
+  if constexpr (Law::has_history) history = pair_history_.data();
+  contact::pair_forces(laws.pair.data(), particle_material_count_, law_view(), box_, list_, history,
+                       settings_.timestep, first, last, touching, force_view(), stats, accumulate);
+}
+
+template <class Law>
+void Simulation::wall_phase(const LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
+                            std::size_t first, std::size_t last, contact::OverlapStats& stats) {
+  typename Law::State* history = nullptr;
+  if constexpr (Law::has_history) history = wall_history_.data();
+  boundary::wall_forces(laws.wall.data(), particle_material_count_, wall_material_count_,
+                        planes_.data(), at.data(), planes_.size(), law_view(), history, p_.size(),
+                        settings_.timestep, first, last, force_view(), stats);
+}
+
+void Simulation::place_planes(double t, std::size_t first, std::size_t last,
+                              std::vector<boundary::PlaneAt>& at) const {
+  at.resize(planes_.size());
+  for (std::size_t w = 0; w < planes_.size(); ++w) {
+    at[w] = boundary::plane_at(planes_[w], t);
+    if (plane_candidates_.tracked(w)) {
+      const auto& c = plane_candidates_.of(w);
+      at[w] = boundary::restricted({at[w].origin, at[w].velocity, c.data(), c.data() + c.size()}, first, last);
+    }
   }
-  contact::pair_forces(laws.pair.data(), particle_material_count_, view, box_, list_, pair_history,
-                       settings_.timestep, first, last, touching, out, stats);
-  if (clock) clock->lap(timers->pairs);
-  boundary::wall_forces(laws.wall.data(), particle_material_count_, wall_material_count_, planes_.data(), planes_.size(), t,
-                        view, wall_history, p_.size(), settings_.timestep, first, last, out,
-                        stats);
-  if (clock) clock->lap(timers->walls);
+}
+
+void Simulation::track_planes() {
+  tracked_planes_.assign(planes_.size(), false);
+  for (std::size_t w = 0; w < planes_.size(); ++w) {
+    tracked_planes_[w] = neighbor::PlaneCandidates::can_track(planes_[w]) &&
+                         !boundary::takes_dense_loop(planes_[w], has_history_, particle_material_count_);
+  }
+  plane_candidates_.build(planes_.data(), planes_.size(), tracked_planes_, x_ref_.data(), y_ref_.data(),
+                          z_ref_.data(), p_.radius.data(), p_.size(), settings_.skin);
 }
 
 template <class Law>
@@ -267,18 +334,23 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   const std::size_t n = p_.size();
   const double dt = settings_.timestep;
   const bool verlet = settings_.scheme == integrate::Scheme::VelocityVerlet;
+  const int requested = settings_.threads;
+  if (slots_.size() < static_cast<std::size_t>(requested)) slots_.resize(static_cast<std::size_t>(requested));
   if (!forces_current_) {
     PhaseClock clock;
-    std::vector<std::uint32_t> touching;
-    compute_forces(laws, time(), 0, n, overlaps_, touching, &clock, &timers_);
+    pair_phase(laws, 0, n, overlaps_, slots_[0].touching);
+    clock.lap(timers_.pairs);
+    place_planes(time(), 0, n, slots_[0].planes_at);
+    wall_phase(laws, slots_[0].planes_at, 0, n, overlaps_);
+    clock.lap(timers_.walls);
     forces_current_ = true;
   }
   if (steps <= 0) return;
-  const int requested = settings_.threads;
-  std::vector<ThreadSlot> slots(static_cast<std::size_t>(requested));
+  for (auto& slot : slots_) slot.overlaps = {};
   const double skin2 = settings_.skin * settings_.skin;
   const std::int64_t step0 = step_;
   const bool thesis_first = !verlet && !thesis_started_;
+  auto time_of = [&](std::int64_t s) { return start_time_ + static_cast<double>(step0 + s - start_step_) * dt; };
   PhaseTimers local;
 
 #pragma omp parallel num_threads(requested)
@@ -286,13 +358,22 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     const int tid = omp_get_thread_num();
     const int team = omp_get_num_threads();
     const auto [first, last] = block(tid, team);
-    ThreadSlot& slot = slots[static_cast<std::size_t>(tid)];
+    ThreadSlot& slot = slots_[static_cast<std::size_t>(tid)];
     PhaseClock clock;
+    auto lap = [&](double& total) { if (tid == 0) clock.lap(total); };
     for (std::int64_t s = 0; s < steps; ++s) {
+      // Forces of step s (those of step 0 are already there).
+      if (s > 0) {
+        pair_phase(laws, first, last, slot.overlaps, slot.touching, true);
+        lap(local.pairs);
+        // Pairs read the neighbours' positions and velocities, which the pass below moves.
+#pragma omp barrier
+      }
       integrate::KickDrift kd;
       kd.timestep = dt;
       kd.gravity = settings_.gravity;
       kd.confine_to_floor = settings_.confine_to_floor;
+      kd.clear_forces = true;
       if (verlet) {
         kd.kick_translation = s == 0 ? 0.5 : 1.0;
         kd.kick_rotation = kd.kick_translation;
@@ -304,25 +385,51 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         kd.law_vy = law_vy_.data();
         kd.law_vz = law_vz_.data();
       }
-      integrate::kick_drift(p_, kd, first, last, box_, x_ref_.data(), y_ref_.data(),
-                            z_ref_.data(), slot.moved);
-      if (tid == 0) clock.lap(local.integration);
+      // Wall contacts, kick and drift each need the particle alone: chunk by chunk, its
+      // data is read once from the cache nearest the core.
+      if (s > 0) place_planes(time_of(s), first, last, slot.planes_at);
+      slot.chunk_planes_at.resize(planes_.size());
+      slot.moved.reset();  // the list's validity depends on where particles are now, not were
+      for (std::size_t c0 = first; c0 < last; c0 += kFusedChunk) {
+        const std::size_t c1 = std::min(c0 + kFusedChunk, last);
+        if (s > 0) {
+          for (std::size_t w = 0; w < planes_.size(); ++w) {
+            slot.chunk_planes_at[w] = boundary::restricted(slot.planes_at[w], c0, c1);
+          }
+          wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps);
+          lap(local.walls);
+        }
+        integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved);
+        lap(local.integration);
+      }
 #pragma omp barrier
       neighbor::DisplacementBounds all;
-      for (int t = 0; t < team; ++t) all.merge(slots[static_cast<std::size_t>(t)].moved);
-      if (all.diagonal_squared() >= skin2) {
+      for (int t = 0; t < team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
+      if (all.diagonal_squared() >= skin2 || plane_candidates_.exhausted(all)) {
 #pragma omp single
-        rebuild_list();
-        slot.moved.reset();
-        if (tid == 0) clock.lap(local.neighbor);
-      }
-      const double t = start_time_ + static_cast<double>(step0 + s + 1 - start_step_) * dt;
-      compute_forces(laws, t, first, last, slot.overlaps, slot.touching, tid == 0 ? &clock : nullptr, &local);
+        rebuild_begin();
+        rebuild_rows(slot, first, last);
 #pragma omp barrier
+#pragma omp single
+        rebuild_size(team);
+        rebuild_place(slot, first, last);
+#pragma omp barrier
+#pragma omp single
+        rebuild_end();
+        lap(local.neighbor);
+      }
     }
-    if (verlet) integrate::kick(p_, 0.5 * dt, 0.5 * dt, settings_.gravity, first, last);
+    pair_phase(laws, first, last, slot.overlaps, slot.touching, true);
+    lap(local.pairs);
+    place_planes(time_of(steps), first, last, slot.planes_at);
+    wall_phase(laws, slot.planes_at, first, last, slot.overlaps);
+    lap(local.walls);
+    if (verlet) {
+#pragma omp barrier
+      integrate::kick(p_, 0.5 * dt, 0.5 * dt, settings_.gravity, first, last);
+    }
   }
-  for (const auto& slot : slots) overlaps_.merge(slot.overlaps);
+  for (const auto& slot : slots_) overlaps_.merge(slot.overlaps);
   timers_.integration += local.integration;
   timers_.neighbor += local.neighbor;
   timers_.pairs += local.pairs;

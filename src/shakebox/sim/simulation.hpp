@@ -1,7 +1,8 @@
 // The soft-sphere MD of thesis 3.5.1: Simulation::advance runs the time step loop,
-// whose body reads top to bottom: kick and drift; rebuild the neighbour list if the
-// skin is used up; gravity, pair contacts, wall contacts. Threads share the particles in
-// fixed blocks inside one parallel region; each phase has a timer.
+// whose body reads top to bottom: pair contacts; wall contacts, kick and drift, fused
+// over small chunks of particles (all three need only the particle itself); rebuild the
+// neighbour list if the skin is used up. Threads share the particles in fixed blocks
+// inside one parallel region, the list build included; each phase has a timer.
 #pragma once
 
 #include <array>
@@ -16,7 +17,9 @@
 #include "shakebox/core/particles.hpp"
 #include "shakebox/integrate/scheme.hpp"
 #include "shakebox/io/snapshot.hpp"
+#include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/neighbor/link_cells.hpp"
+#include "shakebox/neighbor/plane_candidates.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 #include "shakebox/sim/phase_timers.hpp"
 #include "shakebox/sim/simulation_state.hpp"
@@ -100,14 +103,41 @@ class Simulation {
 
   template <class Law>
   void run_steps(const LawTables<Law>& laws, std::int64_t steps);
+  // Per-thread scratch on its own cache lines, so threads never share a written line;
+  // kept between calls so that no step allocates.
+  struct alignas(64) ThreadSlot {
+    neighbor::DisplacementBounds moved;
+    contact::OverlapStats overlaps;
+    std::vector<std::uint32_t> touching;  // pair kernel scratch
+    neighbor::VerletRows rows;            // this block's rows of a list build
+    std::size_t row_base = 0;             // where they go in the list
+    std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
+  };
+
   template <class Law>
-  void compute_forces(const LawTables<Law>& laws, double t, std::size_t first, std::size_t last,
-                      contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
-                      PhaseClock* clock, PhaseTimers* timers);
+  void pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last,
+                  contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
+                  bool accumulate = false);
+  template <class Law>
+  void wall_phase(const LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
+                  std::size_t first, std::size_t last, contact::OverlapStats& stats);
+  // The planes at time t and their candidates among particles [first, last).
+  void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
+  void track_planes();
+  // The list build in the parts of VerletList's: begin and size on one thread, rows and
+  // place on every thread for its block, end on one thread once all have placed.
   void rebuild_list();
+  void rebuild_begin();
+  void rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_size(int team);
+  void rebuild_place(const ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_end();
   void select_laws(const ContactSetup& contacts);
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
+  [[nodiscard]] contact::ForceView force_view() noexcept;
+  // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays stay in L1.
+  static constexpr std::size_t kFusedChunk = 256;
   [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;
 
   core::Particles p_;
@@ -122,6 +152,14 @@ class Simulation {
   neighbor::LinkCells cells_;
   neighbor::VerletList list_;
   std::vector<std::size_t> bin_order_, bin_start_;
+  std::vector<double> permute_scratch_;
+  std::vector<std::size_t> sort_order_;  // new index k held old index sort_order_[k]
+  bool sorted_ = false;                  // the current build sorted the particles
+  neighbor::VerletList old_list_;        // the list before the build (contact history)
+  std::vector<contact::TangentialCundallStrack::State> new_history_;
+  std::vector<ThreadSlot> slots_;
+  std::vector<bool> tracked_planes_;  // planes visited for their candidates only
+  neighbor::PlaneCandidates plane_candidates_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
   std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
   std::vector<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
