@@ -26,6 +26,28 @@ LinkCells::LinkCells(const core::Box& box, double min_cell_size) : box_(box) {
 std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) const noexcept {
   const std::size_t cx = cell % counts_[0];
   const std::size_t cy = cell / counts_[0] % counts_[1];
+  if (counts_[2] == 1 && !box_.periodic[2] && !dedupe_) {
+    // The usual grid, one layer high: the 3 x 3 cells around, in the order of the general
+    // loop below (y outer, x inner).
+    const std::size_t nx = counts_[0], ny = counts_[1];
+    std::size_t xs[3], count_x = 0, count = 0;
+    for (int dx = -1; dx <= 1; ++dx) {
+      const long v = static_cast<long>(cx) + dx;
+      if (v >= 0 && v < static_cast<long>(nx)) xs[count_x++] = static_cast<std::size_t>(v);
+      else if (box_.periodic[0]) xs[count_x++] = static_cast<std::size_t>((v + static_cast<long>(nx)) % static_cast<long>(nx));
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      long v = static_cast<long>(cy) + dy;
+      if (v < 0 || v >= static_cast<long>(ny)) {
+        if (!box_.periodic[1]) continue;
+        v = (v + static_cast<long>(ny)) % static_cast<long>(ny);
+      }
+      for (std::size_t k = 0; k < count_x; ++k) {
+        out[count++] = static_cast<std::uint32_t>(static_cast<std::size_t>(v) * nx + xs[k]);
+      }
+    }
+    return count;
+  }
   const std::size_t cz = cell / (counts_[0] * counts_[1]);
   const std::size_t c[3] = {cx, cy, cz};
   std::size_t count = 0;

@@ -1,6 +1,7 @@
 #include "shakebox/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shakebox::neighbor {
 
@@ -19,6 +20,12 @@ void VerletList::collect_rows(const LinkCells& cells, const core::Box& box, cons
                               std::size_t last, VerletRows& out) const {
   out.row_end.resize(last - first);
   std::size_t count_in_block = 0;  // out.neighbors is grown ahead and only its head used
+  // Minimum images by multiplication, no branch: along a closed axis both factors are 0.
+  double len[3], inv[3];
+  for (int a = 0; a < 3; ++a) {
+    len[a] = box.periodic[a] ? box.length[a] : 0.0;
+    inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
+  }
   // Particles are visited in index order so the list, and every force sum, is the same
   // whatever the binning history.
   std::uint32_t adjacent[27];
@@ -38,9 +45,10 @@ void VerletList::collect_rows(const LinkCells& cells, const core::Box& box, cons
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
         const std::size_t j = order[k];
         if (j == i) continue;
-        const double dx = box.minimum_image(x[i] - x[j], 0);
-        const double dy = box.minimum_image(y[i] - y[j], 1);
-        const double dz = box.minimum_image(z[i] - z[j], 2);
+        double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        dx -= len[0] * std::nearbyint(dx * inv[0]);
+        dy -= len[1] * std::nearbyint(dy * inv[1]);
+        dz -= len[2] * std::nearbyint(dz * inv[2]);
         const double range = radius[i] + radius[j] + skin;
         // Branch-free append: about half the candidates are in range, a branch on it
         // would be mispredicted as often.
