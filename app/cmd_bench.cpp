@@ -35,6 +35,7 @@ const bool registered = shakebox::app::register_command([](CLI::App& root) {
       shakebox::io::Json j = shakebox::io::Json::object();
       j["particles"] = static_cast<double>(r.particles);
       j["steps"] = static_cast<double>(r.steps);
+      j["start_time_s"] = r.start_time;
       j["threads"] = r.threads;
       j["seconds"] = r.seconds;
       j["cpu_seconds"] = r.cpu_seconds;

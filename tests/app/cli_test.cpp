@@ -7,7 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
+
+#include "shakebox/io/json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -71,5 +74,32 @@ TEST(Cli, TinyRunWritesItsRunDirectory) {
   const auto again = run("run " + (out / "config.resolved.toml").string() + " --quiet --out " +
                               (out / "again").string() + " --set run.duration=0.01");
   EXPECT_EQ(again.code, 0) << again.err;
+  fs::remove_all(out);
+}
+
+// `shakebox bench` times a run's own state: it starts from the snapshot at the snapshot's
+// time (so the floor moves as it did in the run) and refuses a state that does not fit.
+TEST(Cli, BenchContinuesARunsSnapshotAtItsTime) {
+  const fs::path out = fs::temp_directory_path() / ("shakebox_bench_state_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string tiny = std::string(SHAKEBOX_SOURCE_DIR) + "/examples/tiny.toml";
+  ASSERT_EQ(run("run " + tiny + " --quiet --out " + out.string() + " --set run.duration=0.1").code, 0);
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(out / "snapshots")) {
+    if (e.path().extension() == ".h5" && e.path() > last) last = e.path();
+  }
+  ASSERT_FALSE(last.empty());
+  const auto r = run("bench " + tiny + " --steps 20 --warmup 0 --threads 1 --json --set system.initial_state=" +
+                     last.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = shakebox::io::Json::parse(r.out);
+  EXPECT_EQ(j["particles"].as_number(), 200.0);
+  // The only turning point within 0.1 s at omega = 20 rad/s is t = pi / 40 (to a step).
+  EXPECT_NEAR(j["start_time_s"].as_number(), std::numbers::pi / 40.0, 8e-6);
+
+  const auto wrong = run("bench " + tiny + " --steps 20 --set system.particles=100 --set system.initial_state=" +
+                         last.string());
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("system.initial_state"), std::string::npos) << wrong.err;
   fs::remove_all(out);
 }

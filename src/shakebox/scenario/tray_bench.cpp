@@ -50,6 +50,7 @@ BenchResult bench_tray(const io::Config& config, const BenchOptions& o) {
   r.particles = static_cast<std::int64_t>(sim.particles().size());
   r.steps = o.steps;
   r.threads = threads;
+  r.start_time = start_time;
   r.seconds = seconds;
   r.particle_steps_per_second = static_cast<double>(r.particles) * static_cast<double>(o.steps) / seconds;
   const auto& t = sim.timers();

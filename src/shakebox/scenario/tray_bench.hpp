@@ -21,6 +21,7 @@ struct BenchResult {
   std::int64_t particles = 0;
   std::int64_t steps = 0;
   int threads = 1;
+  double start_time = 0.0;   // simulated time the untimed warm-up began at [s]
   double seconds = 0.0;      // wall time of the timed steps
   double cpu_seconds = 0.0;  // CPU time of all threads over the timed steps
   double particle_steps_per_second = 0.0;

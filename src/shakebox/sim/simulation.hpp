@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "shakebox/boundary/plane.hpp"
+#include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/kinematics_view.hpp"
 #include "shakebox/contact/law_choice.hpp"
 #include "shakebox/core/box.hpp"
 #include "shakebox/core/particles.hpp"
 #include "shakebox/integrate/scheme.hpp"
 #include "shakebox/io/snapshot.hpp"
-#include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/neighbor/link_cells.hpp"
 #include "shakebox/neighbor/plane_candidates.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
@@ -136,7 +136,8 @@ class Simulation {
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
   [[nodiscard]] contact::ForceView force_view() noexcept;
-  // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays stay in L1.
+  // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays (50 KB) stay
+  // in the core's nearest caches between the wall loop and the update.
   static constexpr std::size_t kFusedChunk = 256;
   [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;
 
