@@ -3,25 +3,30 @@
 # ensembles of every variant on the same settled samples, the packing-fraction series,
 # the comparison, the phase-diagram sweep and (only with --long) the 2500-s run.
 #
-#   examples/campaign.sh [--out out/thesis] [--jobs N] [--only STEP[,STEP...]] [--long]
+#   examples/campaign.sh [--out out/thesis] [--jobs N] [--only STEP[,STEP...]]
+#                        [--sweep-grid thesis|coarse] [--long]
 #
 # STEP is one of: reference frictionless confined undamped periodic-y packing compare
 # sweep long-run. A step whose output is already complete is skipped, so an interrupted
-# campaign is resumed by running the script again. SHAKEBOX names the program
-# (default: build/shakebox, then shakebox on PATH).
+# campaign is resumed by running the script again. --sweep-grid coarse runs 3 x 3 points
+# of the phase diagram (omega 5, 17, 29 rad/s; A 0.01, 0.025, 0.04 m) instead of the
+# thesis' 9 x 8. SHAKEBOX names the program (default: build/shakebox, then shakebox on
+# PATH).
 set -euo pipefail
 
 out=out/thesis
 jobs=0
 only=""
 long=0
+grid=thesis
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --only) only=",$2,"; shift 2 ;;
     --long) long=1; shift ;;
-    -h|--help) sed -n 2,11p "$0"; exit 0 ;;
+    --sweep-grid) grid="$2"; shift 2 ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     *) echo "campaign.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -64,10 +69,14 @@ if wanted compare; then
 fi
 
 if wanted sweep; then
-  stamp "sweep: 9 x 8 points, 15 s each"
-  "$SHAKEBOX" sweep "$here/reference.toml" --vary shaking.angular_frequency=5:29:3 \
-      --vary shaking.amplitude=0.005:0.04:0.005 --duration 15 --jobs "$jobs" --quiet \
-      --out "$out/sweep"
+  case "$grid" in
+    thesis) axes=(--vary shaking.angular_frequency=5:29:3 --vary shaking.amplitude=0.005:0.04:0.005) ;;
+    coarse) axes=(--vary shaking.angular_frequency=5:29:12 --vary shaking.amplitude=0.01:0.04:0.015) ;;
+    *) echo "campaign.sh: --sweep-grid is thesis or coarse, not '$grid'" >&2; exit 2 ;;
+  esac
+  stamp "sweep: $grid grid, 15 s each"
+  "$SHAKEBOX" sweep "$here/reference.toml" "${axes[@]}" --duration 15 --jobs "$jobs" --quiet \
+      --out "$out/sweep-$grid"
 fi
 
 if [[ $long -eq 1 ]] && wanted long-run; then
