@@ -188,8 +188,10 @@ io::Json run_compare(const CompareOptions& o) {
     const auto pm = [](const std::optional<analysis::PlateauFit>& f) {
       return f ? fmt(f->value, "%.3e") + " +- " + fmt(f->error, "%.2e") : std::string("-");
     };
-    const auto thesis_pm = [](const std::optional<double>& v, const std::optional<double>& err) {
-      return v ? fmt(*v, "%.3e") + (err ? " +- " + fmt(*err, "%.2e") : std::string()) : std::string("-");
+    // Plateaus in m^2 in exponent form, stripe counts as plain numbers.
+    const auto thesis_pm = [](const std::optional<double>& v, const std::optional<double>& err,
+                              const char* value_format = "%.3e", const char* error_format = "%.2e") {
+      return v ? fmt(*v, value_format) + (err ? " +- " + fmt(*err, error_format) : std::string()) : std::string("-");
     };
     const auto window = [](const ThesisWindow& w) {
       std::string s = "[";
@@ -201,7 +203,7 @@ io::Json run_compare(const CompareOptions& o) {
           " | " + pm(f1) + " | " + thesis_pm(e.thesis.a1, e.thesis.a1_error) + " | " + window(e.thesis.window2) + " | " +
           pm(f2) + " | " + thesis_pm(e.thesis.a2, e.thesis.a2_error) + " | " + fmt(e.stripes, "%.3g") +
           (std::isfinite(e.stripes_std) ? " +- " + fmt(e.stripes_std, "%.2g") : std::string()) + " | " +
-          thesis_pm(e.thesis.stripes, e.thesis.stripes_error) + " | " + fmt(e.onset, "%.3g") +
+          thesis_pm(e.thesis.stripes, e.thesis.stripes_error, "%g", "%g") + " | " + fmt(e.onset, "%.3g") +
           (std::isfinite(e.onset_std) ? " +- " + fmt(e.onset_std, "%.2g") : std::string()) + " | " + e.thesis.onset +
           " |\n";
     csv.push_back({e.label, e.thesis.name, io::csv_number(e.thesis.window1.t_begin), io::csv_number(e.thesis.window1.t_end),
