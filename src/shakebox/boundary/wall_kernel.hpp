@@ -1,6 +1,7 @@
-// The loop over particle-wall contacts: every particle of a block against every plane,
+// The loop over particle-wall contacts: the particles of a block against every plane,
 // with the same contact law as pairs (R_eff = R, m_eff = m; eq. 3.17/3.18). Nearly every
-// sphere touches the floor at every step, so this loop runs over all particles.
+// sphere touches the floor at every step, so the floor's loop runs over all particles;
+// a side wall's runs over the spheres listed near it (neighbor/plane_candidates.hpp).
 #pragma once
 
 #include <algorithm>
