@@ -11,15 +11,24 @@
 using namespace shakebox;
 
 namespace {
-void check_against_brute_force(const core::Box& box, std::size_t n, std::uint64_t seed, double skin) {
+// n spheres of the reference tray's radii at random places in the box.
+struct Spheres {
+  std::vector<double> x, y, z, r;
+};
+Spheres random_spheres(const core::Box& box, std::size_t n, std::uint64_t seed) {
   core::Rng rng(seed);
-  std::vector<double> x(n), y(n), z(n), r(n);
+  Spheres s{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = rng.uniform(0, box.length[0]);
-    y[i] = rng.uniform(0, box.length[1]);
-    z[i] = rng.uniform(0, box.length[2]);
-    r[i] = rng.uniform(2.5e-4, 5e-4);
+    s.x[i] = rng.uniform(0, box.length[0]);
+    s.y[i] = rng.uniform(0, box.length[1]);
+    s.z[i] = rng.uniform(0, box.length[2]);
+    s.r[i] = rng.uniform(2.5e-4, 5e-4);
   }
+  return s;
+}
+
+void check_against_brute_force(const core::Box& box, std::size_t n, std::uint64_t seed, double skin) {
+  const auto [x, y, z, r] = random_spheres(box, n, seed);
   neighbor::LinkCells cells(box, 2 * 5e-4 + skin);
   std::vector<std::size_t> order, start;
   cells.bin(x.data(), y.data(), z.data(), n, order, start);
@@ -92,14 +101,7 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   box.periodic = {true, false, false};
   const std::size_t n = 700;
   const double skin = 2e-4;
-  core::Rng rng(17);
-  std::vector<double> x(n), y(n), z(n), r(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = rng.uniform(0, box.length[0]);
-    y[i] = rng.uniform(0, box.length[1]);
-    z[i] = rng.uniform(0, box.length[2]);
-    r[i] = rng.uniform(2.5e-4, 5e-4);
-  }
+  const auto [x, y, z, r] = random_spheres(box, n, 17);
   neighbor::LinkCells cells(box, 2 * 5e-4 + skin);
   std::vector<std::size_t> order, start;
   cells.bin(x.data(), y.data(), z.data(), n, order, start);
