@@ -2,6 +2,7 @@
 // folder: exit code, standard output and standard error.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "shakebox/io/json.hpp"
 
 namespace shakebox::test {
 
@@ -38,6 +41,20 @@ inline CliResult run_cli(const std::string& args) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+// An empty directory of this test process under the temp directory.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+// j[key] as a number; a failed expectation (and an absurd value) when it is missing.
+inline double json_number(const io::Json& j, const char* key) {
+  const auto* v = j.find(key);
+  EXPECT_NE(v, nullptr) << key;
+  return v != nullptr && v->is_number() ? v->as_number() : -1e300;
 }
 
 }  // namespace shakebox::test

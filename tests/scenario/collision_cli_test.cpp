@@ -20,19 +20,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("shakebox_collide_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return shakebox::test::scratch_dir("shakebox_collide", name); }
 
 shakebox::test::CliResult run_shakebox(const std::string& args) { return shakebox::test::run_cli(args); }
 
-double number(const shakebox::io::Json& j, const char* key) {
-  const auto* v = j.find(key);
-  EXPECT_NE(v, nullptr) << key;
-  return v != nullptr && v->is_number() ? v->as_number() : -1e300;
-}
+double number(const shakebox::io::Json& j, const char* key) { return shakebox::test::json_number(j, key); }
 
 }  // namespace
 
