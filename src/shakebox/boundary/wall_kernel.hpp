@@ -24,10 +24,13 @@ struct PlaneAt {
   Vec3 velocity;  // [m/s]
   const std::uint32_t* candidates = nullptr;
   const std::uint32_t* candidates_end = nullptr;
+  // A dense plane whose forces the caller adds in the update pass (DenseWallContact):
+  // wall_forces then only records its overlaps.
+  bool forces_in_update_pass = false;
 };
 
 [[nodiscard]] inline PlaneAt plane_at(const Plane& plane, double time) noexcept {
-  return {plane.origin_at(time), plane.velocity_at(time), nullptr, nullptr};
+  return {plane.origin_at(time), plane.velocity_at(time), nullptr, nullptr, false};
 }
 
 // The same plane with its candidates narrowed to particles [first, last).
@@ -44,15 +47,41 @@ struct PlaneAt {
   return plane.mostly_in_contact && !law_has_history && particle_material_count == 1;
 }
 
-// laws[material * wall_material_count + plane.material]; history: one slot per particle
-// per plane, plane-major (history[w * n + i]), used only by laws with history.
-// The branch-free loop itself. Scalars and restrict-qualified parameters: GCC honours
-// restrict on parameters, and aggregates whose address is taken would stay in memory;
-// either would keep the loop from vectorising.
+// One plane's contact law on one particle, masked to zero where the sphere does not
+// touch, from scalars only: the body of dense_wall_loop, and the local force the fused
+// update pass (integrate/update_pass.hpp) adds before its kick.
 template <class Law>
-[[gnu::noinline]] void dense_wall_loop(const Law law, double ox, double oy, double oz, double nx,
-                                       double ny, double nz, double ux, double uy, double uz,
-                                       double timestep, const double* __restrict x,
+struct DenseWallContact {
+  static constexpr bool kActive = true;
+  Law law;
+  double ox, oy, oz;  // the plane's origin now [m]
+  double nx, ny, nz;  // its unit normal
+  double ux, uy, uz;  // its velocity now [m/s]
+  double timestep;    // [s]
+
+  [[nodiscard]] contact::ContactForce operator()(double x, double y, double z, double vx, double vy, double vz,
+                                                 double wx, double wy, double wz, double r) const noexcept {
+    const double height = (x - ox) * nx + (y - oy) * ny + (z - oz) * nz;
+    const double touching = height < r ? 1.0 : 0.0;
+    const contact::ContactGeometry g = contact::wall_geometry(
+        {nx, ny, nz}, height < r ? height : r, r, {vx, vy, vz}, {wx, wy, wz}, {ux, uy, uz}, timestep);
+    typename Law::State scratch{};
+    const contact::ContactForce c = law.evaluate(g, scratch);
+    return {c.force * touching, c.torque * touching, c.normal_force * touching};
+  }
+};
+
+template <class Law>
+[[nodiscard]] DenseWallContact<Law> dense_wall_contact(const Law& law, const Plane& plane, const PlaneAt& at,
+                                                       double timestep) noexcept {
+  return {law, at.origin.x, at.origin.y, at.origin.z, plane.normal.x, plane.normal.y, plane.normal.z,
+          at.velocity.x, at.velocity.y, at.velocity.z, timestep};
+}
+
+// The branch-free loop itself. Restrict-qualified parameters: GCC honours restrict on
+// parameters, and without it the loop would not vectorise.
+template <class Law>
+[[gnu::noinline]] void dense_wall_loop(const DenseWallContact<Law> contact, const double* __restrict x,
                                        const double* __restrict y, const double* __restrict z,
                                        const double* __restrict vx, const double* __restrict vy,
                                        const double* __restrict vz, const double* __restrict wx,
@@ -63,20 +92,13 @@ template <class Law>
                                        double* __restrict tz, std::size_t first,
                                        std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
-    const double height = (x[i] - ox) * nx + (y[i] - oy) * ny + (z[i] - oz) * nz;
-    const double r = radius[i];
-    const double touching = height < r ? 1.0 : 0.0;
-    const contact::ContactGeometry g = contact::wall_geometry(
-        {nx, ny, nz}, height < r ? height : r, r, {vx[i], vy[i], vz[i]}, {wx[i], wy[i], wz[i]}, {ux, uy, uz},
-        timestep);
-    typename Law::State scratch{};
-    const contact::ContactForce c = law.evaluate(g, scratch);
-    fx[i] += touching * c.force.x;
-    fy[i] += touching * c.force.y;
-    fz[i] += touching * c.force.z;
-    tx[i] += touching * c.torque.x;
-    ty[i] += touching * c.torque.y;
-    tz[i] += touching * c.torque.z;
+    const contact::ContactForce c = contact(x[i], y[i], z[i], vx[i], vy[i], vz[i], wx[i], wy[i], wz[i], radius[i]);
+    fx[i] += c.force.x;
+    fy[i] += c.force.y;
+    fz[i] += c.force.z;
+    tx[i] += c.torque.x;
+    ty[i] += c.torque.y;
+    tz[i] += c.torque.z;
   }
 }
 
@@ -107,14 +129,12 @@ void dense_wall_forces(const Law* laws, const Plane& plane, const PlaneAt& at,
                        const contact::KinematicsView& k, double timestep, std::size_t first,
                        std::size_t last, const contact::ForceView& out,
                        contact::OverlapStats& stats) noexcept {
-  const Vec3 origin = at.origin;
-  const Vec3 wall_velocity = at.velocity;
   const Vec3 n = plane.normal;
-  const auto wm = static_cast<std::size_t>(plane.material);
-  wall_overlap_stats(origin.x, origin.y, origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last, stats);
-  dense_wall_loop(laws[wm], origin.x, origin.y, origin.z, n.x, n.y, n.z, wall_velocity.x,
-                  wall_velocity.y, wall_velocity.z, timestep, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy,
-                  k.wz, k.radius, out.fx, out.fy, out.fz, out.tx, out.ty, out.tz, first, last);
+  wall_overlap_stats(at.origin.x, at.origin.y, at.origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last,
+                     stats);
+  dense_wall_loop(dense_wall_contact(laws[static_cast<std::size_t>(plane.material)], plane, at, timestep), k.x,
+                  k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz, out.tx,
+                  out.ty, out.tz, first, last);
 }
 
 // One particle against one plane, through the general (branching) path.
@@ -161,7 +181,12 @@ void wall_forces(const Law* laws, std::size_t particle_material_count,
   for (std::size_t w = 0; w < plane_count; ++w) {
     const Plane& plane = planes[w];
     if (takes_dense_loop(plane, Law::has_history, particle_material_count)) {
-      if constexpr (!Law::has_history) dense_wall_forces(laws, plane, at[w], k, timestep, first, last, out, stats);
+      if (at[w].forces_in_update_pass) {
+        wall_overlap_stats(at[w].origin.x, at[w].origin.y, at[w].origin.z, plane.normal.x, plane.normal.y,
+                           plane.normal.z, k.x, k.y, k.z, k.radius, first, last, stats);
+      } else if constexpr (!Law::has_history) {
+        dense_wall_forces(laws, plane, at[w], k, timestep, first, last, out, stats);
+      }
       continue;
     }
     typename Law::State* plane_history = nullptr;

@@ -20,7 +20,7 @@
 namespace shakebox::contact {
 
 // Entries e in [first, last) with overlapping spheres, written to touching; returns their
-// number. Minimum images by multiplication: along a closed axis both factors are zero.
+// number. Minimum images only along the box's periodic axes (one loop per combination).
 std::size_t touching_entries(const double* __restrict x, const double* __restrict y,
                              const double* __restrict z, const double* __restrict radius,
                              const std::uint32_t* __restrict owner,

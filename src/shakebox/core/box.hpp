@@ -27,4 +27,21 @@ struct Box {
   }
 };
 
+// Calls f.template operator()<periodic x, periodic y, periodic z>(): loops over pairs
+// compiled once per combination need no minimum image along a closed axis.
+template <class F>
+decltype(auto) with_periodic_axes(const Box& box, F&& f) {
+  const int key = (box.periodic[0] ? 1 : 0) | (box.periodic[1] ? 2 : 0) | (box.periodic[2] ? 4 : 0);
+  switch (key) {
+    case 0: return f.template operator()<false, false, false>();
+    case 1: return f.template operator()<true, false, false>();
+    case 2: return f.template operator()<false, true, false>();
+    case 3: return f.template operator()<true, true, false>();
+    case 4: return f.template operator()<false, false, true>();
+    case 5: return f.template operator()<true, false, true>();
+    case 6: return f.template operator()<false, true, true>();
+    default: return f.template operator()<true, true, true>();
+  }
+}
+
 }  // namespace shakebox::core

@@ -8,6 +8,7 @@
 #include "shakebox/core/box.hpp"
 #include "shakebox/core/particles.hpp"
 #include "shakebox/core/vec3.hpp"
+#include "shakebox/integrate/update_pass.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 
 namespace shakebox::integrate {
@@ -30,6 +31,33 @@ struct KickDrift {
 void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
                 const core::Box& box, const double* x_ref, const double* y_ref,
                 const double* z_ref, neighbor::DisplacementBounds& moved) noexcept;
+
+// The same with `local` (see update_pass.hpp) added to each particle's force and torque
+// before the kick: the forces arrays hold every other contact.
+template <class LocalForce>
+void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
+                const core::Box& box, const double* x_ref, const double* y_ref, const double* z_ref,
+                neighbor::DisplacementBounds& moved, const LocalForce& local) noexcept {
+  const double dt = k.timestep;
+  PeriodicLengths pb{};
+  for (int a = 0; a < 3; ++a) {
+    pb.len[a] = box.periodic[a] ? box.length[a] : 0.0;
+    pb.inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
+  }
+  auto pass = [&](auto update) {
+    update(p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(),
+           p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(),
+           p.tz.data(), k.law_vx, k.law_vy, k.law_vz, p.inv_mass.data(), p.inv_inertia.data(),
+           p.radius.data(), x_ref, y_ref, z_ref, dt, k.kick_translation * dt, k.kick_rotation * dt,
+           k.gravity.x, k.gravity.y, k.gravity.z, k.confine_to_floor, pb, local, first, last, moved.lo,
+           moved.hi);
+  };
+  const bool law_velocity = k.law_vx != nullptr;
+  if (law_velocity && k.clear_forces) pass(update_block<true, true, LocalForce>);
+  else if (law_velocity) pass(update_block<true, false, LocalForce>);
+  else if (k.clear_forces) pass(update_block<false, true, LocalForce>);
+  else pass(update_block<false, false, LocalForce>);
+}
 
 // v += fraction dt a and w += fraction dt alpha, no drift: the closing half kick of
 // velocity Verlet that makes velocities synchronous with positions.

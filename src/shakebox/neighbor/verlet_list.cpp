@@ -18,14 +18,23 @@ void VerletList::collect_rows(const LinkCells& cells, const core::Box& box, cons
                               const std::vector<std::size_t>& order,
                               const std::vector<std::size_t>& start, std::size_t first,
                               std::size_t last, VerletRows& out) const {
+  core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
+    collect_rows_in<kX, kY, kZ>(cells, box, x, y, z, radius, skin, order, start, first, last, out);
+  });
+}
+
+template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
+void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, const double* x,
+                                 const double* y, const double* z, const double* radius, double skin,
+                                 const std::vector<std::size_t>& order,
+                                 const std::vector<std::size_t>& start, std::size_t first,
+                                 std::size_t last, VerletRows& out) const {
   out.row_end.resize(last - first);
   std::size_t count_in_block = 0;  // out.neighbors is grown ahead and only its head used
-  // Minimum images by multiplication, no branch: along a closed axis both factors are 0.
-  double len[3], inv[3];
-  for (int a = 0; a < 3; ++a) {
-    len[a] = box.periodic[a] ? box.length[a] : 0.0;
-    inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
-  }
+  // Minimum images only along periodic axes: the corrections along closed ones were a
+  // third of the candidate loop's arithmetic.
+  const double lx = box.length[0], ly = box.length[1], lz = box.length[2];
+  const double inv_lx = 1.0 / lx, inv_ly = 1.0 / ly, inv_lz = 1.0 / lz;
   // Particles are visited in index order so the list, and every force sum, is the same
   // whatever the binning history.
   std::uint32_t adjacent[27];
@@ -40,16 +49,18 @@ void VerletList::collect_rows(const LinkCells& cells, const core::Box& box, cons
     std::size_t candidates = 0;
     for (std::size_t a = 0; a < count; ++a) candidates += start[adjacent[a] + 1] - start[adjacent[a]];
     if (out.neighbors.size() < count_in_block + candidates) out.neighbors.resize(2 * (count_in_block + candidates));
+    const double xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
     for (std::size_t a = 0; a < count; ++a) {
       const std::uint32_t c = adjacent[a];
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
         const std::size_t j = order[k];
         if (j == i) continue;
-        double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-        dx -= len[0] * std::nearbyint(dx * inv[0]);
-        dy -= len[1] * std::nearbyint(dy * inv[1]);
-        dz -= len[2] * std::nearbyint(dz * inv[2]);
-        const double range = radius[i] + radius[j] + skin;
+        double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        if constexpr (kPeriodicX) dx -= lx * std::nearbyint(dx * inv_lx);
+        if constexpr (kPeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);
+        if constexpr (kPeriodicZ) dz -= lz * std::nearbyint(dz * inv_lz);
+        // (R_i + R_j) + skin, in this order, is the same for (j, i): the list is symmetric.
+        const double range = ri + radius[j] + skin;
         // Branch-free append: about half the candidates are in range, a branch on it
         // would be mispredicted as often.
         out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);

@@ -62,6 +62,12 @@ class VerletList {
   }
 
  private:
+  template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
+  void collect_rows_in(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
+                       const double* z, const double* radius, double skin,
+                       const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
+                       std::size_t first, std::size_t last, VerletRows& out) const;
+
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint32_t> owners_;

@@ -349,6 +349,12 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   for (auto& slot : slots_) slot.overlaps = {};
   const double skin2 = settings_.skin * settings_.skin;
   const std::int64_t step0 = step_;
+  std::ptrdiff_t update_plane = -1;
+  for (std::size_t w = 0; w < planes_.size() && update_plane < 0; ++w) {
+    if (boundary::takes_dense_loop(planes_[w], Law::has_history, particle_material_count_)) {
+      update_plane = static_cast<std::ptrdiff_t>(w);
+    }
+  }
   const bool thesis_first = !verlet && !thesis_started_;
   auto time_of = [&](std::int64_t s) { return start_time_ + static_cast<double>(step0 + s - start_step_) * dt; };
   PhaseTimers local;
@@ -386,20 +392,33 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         kd.law_vz = law_vz_.data();
       }
       // Wall contacts, kick and drift each need the particle alone: chunk by chunk, its
-      // data is read once from the cache nearest the core.
+      // data is read once from the cache nearest the core. The floor (the first dense
+      // plane) is evaluated inside the update pass, where its force is used at once.
       if (s > 0) place_planes(time_of(s), first, last, slot.planes_at);
       slot.chunk_planes_at.resize(planes_.size());
       slot.moved.reset();  // the list's validity depends on where particles are now, not were
       for (std::size_t c0 = first; c0 < last; c0 += kFusedChunk) {
         const std::size_t c1 = std::min(c0 + kFusedChunk, last);
+        const bool floor_in_update = s > 0 && update_plane >= 0;
         if (s > 0) {
           for (std::size_t w = 0; w < planes_.size(); ++w) {
             slot.chunk_planes_at[w] = boundary::restricted(slot.planes_at[w], c0, c1);
           }
+          if (floor_in_update) slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
           wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps);
           lap(local.walls);
         }
-        integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved);
+        if constexpr (!Law::has_history) {
+          if (floor_in_update) {
+            const auto& plane = planes_[static_cast<std::size_t>(update_plane)];
+            integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved,
+                                  boundary::dense_wall_contact(laws.wall[static_cast<std::size_t>(plane.material)],
+                                                               plane, slot.planes_at[static_cast<std::size_t>(update_plane)], dt));
+          }
+        }
+        if (!floor_in_update) {
+          integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved);
+        }
         lap(local.integration);
       }
 #pragma omp barrier

@@ -1,0 +1,112 @@
+// The update pass itself, templated on a force that needs the particle alone (the floor
+// under a monolayer, which nearly every sphere touches at every step): evaluated in the
+// same loop as the kick, its force is never stored and re-read, and the particle's
+// position and velocities are loaded once for both. NoLocalForce gives the plain pass.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+
+#include "shakebox/core/vec3.hpp"
+
+namespace shakebox::integrate {
+
+// A local force is called with a particle's position, the velocity the laws see, its spin
+// and radius, and returns {force, torque}, zero where it does not act
+// (boundary::DenseWallContact).
+struct NoLocalForce {
+  static constexpr bool kActive = false;
+  struct Result {
+    core::Vec3 force, torque;
+  };
+  Result operator()(double, double, double, double, double, double, double, double, double,
+                    double) const noexcept {
+    return {};
+  }
+};
+
+struct PeriodicLengths {
+  double len[3];  // box length along a periodic axis, 0 along a closed one
+  double inv[3];  // its inverse, 0 along a closed axis
+};
+
+// Over restrict-qualified parameters: GCC honours restrict on parameters (not on locals),
+// and without it the twenty arrays defeat its alias checks and the loop runs scalar.
+// Periodic wrapping and minimum images have no branch: along a closed axis the correction
+// is multiplied by zero. kLawVelocity: also write the thesis scheme's law velocity, which
+// is also what the local force sees (law_v* read before they are overwritten);
+// kClearForces: zero the forces once used (see KickDrift::clear_forces).
+template <bool kLawVelocity, bool kClearForces, class LocalForce>
+[[gnu::noinline]] void update_block(
+    double* __restrict x, double* __restrict y, double* __restrict z, double* __restrict vx,
+    double* __restrict vy, double* __restrict vz, double* __restrict wx, double* __restrict wy,
+    double* __restrict wz, double* __restrict fx, double* __restrict fy,
+    double* __restrict fz, double* __restrict tx, double* __restrict ty,
+    double* __restrict tz, double* __restrict law_vx, double* __restrict law_vy,
+    double* __restrict law_vz, const double* __restrict im, const double* __restrict ii,
+    const double* __restrict r, const double* __restrict x_ref, const double* __restrict y_ref,
+    const double* __restrict z_ref, double dt, double kt, double kr, double gx, double gy, double gz, bool confine,
+    const PeriodicLengths pb, const LocalForce local, std::size_t first, std::size_t last, double* lo,
+    double* hi) noexcept {
+  const double z_cap = confine ? 0.0 : 1e300;  // eq. 3.28 as min(z, R + z_cap)
+  double lo0 = lo[0], lo1 = lo[1], lo2 = lo[2];
+  double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
+  const double h = 0.5 * dt;
+#pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2)
+  for (std::size_t i = first; i < last; ++i) {
+    double fxi = fx[i], fyi = fy[i], fzi = fz[i];
+    double txi = tx[i], tyi = ty[i], tzi = tz[i];
+    if constexpr (LocalForce::kActive) {
+      const auto c =
+          kLawVelocity ? local(x[i], y[i], z[i], law_vx[i], law_vy[i], law_vz[i], wx[i], wy[i], wz[i], r[i])
+                       : local(x[i], y[i], z[i], vx[i], vy[i], vz[i], wx[i], wy[i], wz[i], r[i]);
+      fxi += c.force.x; fyi += c.force.y; fzi += c.force.z;
+      txi += c.torque.x; tyi += c.torque.y; tzi += c.torque.z;
+    }
+    const double vxn = vx[i] + kt * (fxi * im[i] + gx);
+    const double vyn = vy[i] + kt * (fyi * im[i] + gy);
+    const double vzn = vz[i] + kt * (fzi * im[i] + gz);
+    vx[i] = vxn;
+    vy[i] = vyn;
+    vz[i] = vzn;
+    wx[i] += kr * txi * ii[i];
+    wy[i] += kr * tyi * ii[i];
+    wz[i] += kr * tzi * ii[i];
+    if constexpr (kLawVelocity) {
+      law_vx[i] = vxn + h * (fxi * im[i] + gx);
+      law_vy[i] = vyn + h * (fyi * im[i] + gy);
+      law_vz[i] = vzn + h * (fzi * im[i] + gz);
+    }
+    if constexpr (kClearForces) {
+      fx[i] = 0.0; fy[i] = 0.0; fz[i] = 0.0;
+      tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
+    } else if constexpr (LocalForce::kActive) {
+      fx[i] = fxi; fy[i] = fyi; fz[i] = fzi;
+      tx[i] = txi; ty[i] = tyi; tz[i] = tzi;
+    }
+    double xn = x[i] + dt * vxn;
+    double yn = y[i] + dt * vyn;
+    double zn = z[i] + dt * vzn;
+    xn -= pb.len[0] * std::floor(xn * pb.inv[0]);
+    yn -= pb.len[1] * std::floor(yn * pb.inv[1]);
+    const double cap = r[i] + z_cap;
+    zn = zn > cap ? cap : zn;
+    x[i] = xn;
+    y[i] = yn;
+    z[i] = zn;
+    double dx = xn - x_ref[i], dy = yn - y_ref[i];
+    const double dz = zn - z_ref[i];
+    dx -= pb.len[0] * std::nearbyint(dx * pb.inv[0]);
+    dy -= pb.len[1] * std::nearbyint(dy * pb.inv[1]);
+    lo0 = dx < lo0 ? dx : lo0;
+    lo1 = dy < lo1 ? dy : lo1;
+    lo2 = dz < lo2 ? dz : lo2;
+    hi0 = dx > hi0 ? dx : hi0;
+    hi1 = dy > hi1 ? dy : hi1;
+    hi2 = dz > hi2 ? dz : hi2;
+  }
+  lo[0] = lo0; lo[1] = lo1; lo[2] = lo2;
+  hi[0] = hi0; hi[1] = hi1; hi[2] = hi2;
+}
+
+}  // namespace shakebox::integrate
