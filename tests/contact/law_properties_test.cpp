@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "shakebox/contact/law_choice.hpp"
 
@@ -102,4 +103,33 @@ TYPED_TEST(LawProperties, NeverAttractive) {
   auto g = sample_pair(1e-9, {}, {}, {}, {});
   g.overlap_rate = -1e3;  // separating fast: the dashpot alone would pull
   EXPECT_EQ(this->law.evaluate(g, s).normal_force, 0.0);
+}
+
+// evaluate_pair (both spheres from one evaluation, laws without a spring) gives what the
+// law gives when evaluated from each sphere's side: force, -force and both torques.
+TYPED_TEST(LawProperties, PairEvaluationMatchesEachSide) {
+  if constexpr (!TypeParam::has_history) {
+    typename TypeParam::State si{}, sj{};
+    const Vec3 vi{0.02, -0.01, -0.05}, vj{-0.01, 0.03, 0.01}, wi{10, 5, -3}, wj{-4, 2, 8};
+    const auto gi = sample_pair(2e-6, vi, vj, wi, wj);
+    const auto gj = sample_pair(2e-6, vi, vj, wi, wj, true);
+    const auto ci = this->law.evaluate(gi, si);
+    const auto cj = this->law.evaluate(gj, sj);
+    const auto both = this->law.evaluate_pair(gi);
+    const double f = std::fabs(ci.normal_force);
+    const double t = f * 4e-4;  // torques are at most |F| times the larger radius
+    ASSERT_GT(f, 0.0);
+    EXPECT_EQ(both.normal_force, ci.normal_force);
+    const Vec3 pairs[][2] = {{both.force, ci.force},       {both.force * -1.0, cj.force},
+                             {both.torque_i, ci.torque},   {both.torque_j, cj.torque}};
+    for (int k = 0; k < 4; ++k) {
+      const double scale = k < 2 ? f : t;
+      EXPECT_NEAR(pairs[k][0].x, pairs[k][1].x, 1e-12 * scale) << k;
+      EXPECT_NEAR(pairs[k][0].y, pairs[k][1].y, 1e-12 * scale) << k;
+      EXPECT_NEAR(pairs[k][0].z, pairs[k][1].z, 1e-12 * scale) << k;
+    }
+    if constexpr (!std::is_same_v<typename TypeParam::Rolling, RollingNone>) {
+      EXPECT_GT(norm(both.torque_j), 0.0);
+    }
+  }
 }

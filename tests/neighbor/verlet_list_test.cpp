@@ -119,13 +119,59 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   std::size_t total = 0;
   for (const auto& part : rows) total += part.entries();
   blocks.resize(n, total);
-  std::size_t base = 0;
+  std::size_t base = 0, upper_base = 0;
   for (std::size_t b = 0; b < 4; ++b) {
-    blocks.place_rows(rows[b], bounds[b], base);
+    blocks.place_rows(rows[b], bounds[b], base, upper_base);
     base += rows[b].entries();
+    upper_base += rows[b].upper;
   }
+  for (std::size_t b = 0; b < 4; ++b) blocks.link_mirrors(bounds[b], bounds[b + 1]);
   ASSERT_GT(whole.entries(), n);
   EXPECT_EQ(blocks.offsets(), whole.offsets());
   EXPECT_EQ(blocks.neighbors(), whole.neighbors());
-  for (std::size_t e = 0; e < whole.entries(); ++e) ASSERT_EQ(blocks.owner(e), whole.owner(e)) << e;
+  for (std::size_t e = 0; e < whole.entries(); ++e) {
+    ASSERT_EQ(blocks.owner(e), whole.owner(e)) << e;
+    ASSERT_EQ(blocks.mirror_data()[e], whole.mirror_data()[e]) << e;
+  }
+  for (std::size_t k = 0; k < whole.entries() / 2; ++k) {
+    ASSERT_EQ(blocks.upper_entries()[k], whole.upper_entries()[k]) << k;
+    ASSERT_EQ(blocks.lower_entries()[k], whole.lower_entries()[k]) << k;
+  }
+  for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(blocks.upper_begin(i), whole.upper_begin(i)) << i;
+}
+
+// Each pair is listed twice; its upper entry (neighbour above the owner) and lower entry
+// are each other's mirrors, and the upper and lower arrays hold them in row order.
+TEST(VerletList, UpperAndLowerEntriesAreMirrors) {
+  core::Box box;
+  box.length = {0.02, 0.008, 0.004};
+  box.periodic = {true, true, false};
+  const std::size_t n = 500;
+  const double skin = 2e-4;
+  const auto [x, y, z, r] = random_spheres(box, n, 5);
+  neighbor::LinkCells cells(box, 2 * 5e-4 + skin);
+  std::vector<std::size_t> order, start;
+  cells.bin(x.data(), y.data(), z.data(), n, order, start);
+  neighbor::VerletList list;
+  list.build(cells, box, x.data(), y.data(), z.data(), r.data(), n, skin, order, start);
+  ASSERT_GT(list.entries(), n);
+  ASSERT_EQ(list.entries() % 2, 0u);
+  const std::uint32_t* mirror = list.mirror_data();
+  for (std::size_t e = 0; e < list.entries(); ++e) {
+    ASSERT_EQ(list.owner(mirror[e]), list.neighbor(e)) << e;
+    ASSERT_EQ(list.neighbor(mirror[e]), list.owner(e)) << e;
+    ASSERT_EQ(mirror[mirror[e]], e) << e;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::uint32_t> upper, lower;
+    for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
+      (list.neighbor(e) > i ? upper : lower).push_back(static_cast<std::uint32_t>(e));
+    }
+    const std::vector<std::uint32_t> got_upper(list.upper_entries() + list.upper_begin(i),
+                                               list.upper_entries() + list.upper_begin(i + 1));
+    const std::vector<std::uint32_t> got_lower(list.lower_entries() + list.lower_begin(i),
+                                               list.lower_entries() + list.lower_begin(i + 1));
+    ASSERT_EQ(got_upper, upper) << i;
+    ASSERT_EQ(got_lower, lower) << i;
+  }
 }

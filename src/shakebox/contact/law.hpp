@@ -29,12 +29,21 @@ concept TangentialModel = requires(const T t, const ContactGeometry& g, double f
 template <class R>
 concept RollingModel = requires(const R r, const ContactGeometry& g, double fn) {
   { r.torque(g, fn) } -> std::same_as<Vec3>;
+  r.torques(g, fn);  // {on_i, on_j}: both spheres of a pair at once
 };
 
 // What a contact does to body i: force, torque about i's centre, and the normal force.
 struct ContactForce {
   Vec3 force;           // [N]
   Vec3 torque;          // [N m]
+  double normal_force;  // F_n >= 0 [N]
+};
+
+// What a contact between two spheres does to both: body j gets -force and torque_j.
+struct PairContactForce {
+  Vec3 force;           // on i [N]
+  Vec3 torque_i;        // about i's centre [N m]
+  Vec3 torque_j;        // about j's centre [N m]
   double normal_force;  // F_n >= 0 [N]
 };
 
@@ -56,6 +65,20 @@ struct ContactLaw {
     // The tangential force acts at the contact point, -R_i n from i's centre.
     const Vec3 torque = cross(g.normal * (-g.radius_i), ft) + rolling.torque(g, fn);
     return {g.normal * fn + ft, torque, fn};
+  }
+
+  // Both spheres at once, each law evaluated once per pair (laws without history only:
+  // a spring would be j's as well as i's). j's tangential force, -F_t, acts at the
+  // contact point +R_j n from j's centre.
+  [[nodiscard]] PairContactForce evaluate_pair(const ContactGeometry& g) const noexcept
+    requires(!has_history)
+  {
+    State none{};
+    const double fn = normal.force(g);
+    const Vec3 ft = tangential.force(g, fn, none);
+    const auto roll = rolling.torques(g, fn);
+    return {g.normal * fn + ft, cross(g.normal * (-g.radius_i), ft) + roll.on_i,
+            cross(g.normal * (-g.radius_j), ft) + roll.on_j, fn};
   }
 };
 

@@ -4,29 +4,32 @@ namespace shakebox::contact {
 
 namespace {
 
-// One loop per combination of periodic axes: a closed axis needs no minimum image, and
-// the three image corrections were a third of the loop's arithmetic.
-template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
-std::size_t touching_in(const double* __restrict x, const double* __restrict y,
-                        const double* __restrict z, const double* __restrict radius,
-                        const std::uint32_t* __restrict owner, const std::uint32_t* __restrict neighbor,
-                        const double* len, std::size_t first, std::size_t last,
-                        std::uint32_t* __restrict touching) noexcept {
-  const double lx = len[0], ly = len[1], lz = len[2];
-  const double inv_lx = 1.0 / lx, inv_ly = 1.0 / ly, inv_lz = 1.0 / lz;
-  std::size_t count = 0;
-  for (std::size_t e = first; e < last; ++e) {
-    const std::uint32_t i = owner[e], j = neighbor[e];
-    double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-    if constexpr (kPeriodicX) dx -= lx * std::nearbyint(dx * inv_lx);
-    if constexpr (kPeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);
-    if constexpr (kPeriodicZ) dz -= lz * std::nearbyint(dz * inv_lz);
-    const double range = radius[i] + radius[j];
-    touching[count] = static_cast<std::uint32_t>(e);
-    count += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
-  }
-  return count;
+// Whether spheres a and b overlap. Explicit fused multiply-adds: the compiler cannot
+// contract this differently where it is inlined, so every loop below decides a pair
+// alike, as thread-count independence needs. Minimum images only along periodic axes
+// (one loop per combination): the corrections along closed ones were a third of the
+// arithmetic.
+template <bool kX, bool kY, bool kZ>
+inline bool overlapping(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                        const double* __restrict radius, std::uint32_t a, std::uint32_t b, const double* len,
+                        const double* inv) noexcept {
+  double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
+  if constexpr (kX) dx = std::fma(-len[0], std::nearbyint(dx * inv[0]), dx);
+  if constexpr (kY) dy = std::fma(-len[1], std::nearbyint(dy * inv[1]), dy);
+  if constexpr (kZ) dz = std::fma(-len[2], std::nearbyint(dz * inv[2]), dz);
+  const double range = radius[a] + radius[b];
+  return std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < range * range;
 }
+
+struct Inverse {
+  double len[3], inv[3];
+  explicit Inverse(const core::Box& box) noexcept {
+    for (int a = 0; a < 3; ++a) {
+      len[a] = box.length[static_cast<std::size_t>(a)];
+      inv[a] = 1.0 / len[a];
+    }
+  }
+};
 
 }  // namespace
 
@@ -36,8 +39,62 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                              const std::uint32_t* __restrict neighbor, const core::Box& box,
                              std::size_t first, std::size_t last,
                              std::uint32_t* __restrict touching) noexcept {
+  const Inverse b(box);
   return core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
-    return touching_in<kX, kY, kZ>(x, y, z, radius, owner, neighbor, box.length.data(), first, last, touching);
+    std::size_t count = 0;
+    for (std::size_t e = first; e < last; ++e) {
+      touching[count] = static_cast<std::uint32_t>(e);
+      count += overlapping<kX, kY, kZ>(x, y, z, radius, owner[e], neighbor[e], b.len, b.inv) ? 1 : 0;
+    }
+    return count;
+  });
+}
+
+std::size_t touching_upper(const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, const double* __restrict radius,
+                           const neighbor::VerletList& list, const core::Box& box, std::size_t u0,
+                           std::size_t u1, std::uint8_t* __restrict flags,
+                           std::uint32_t* __restrict touching) noexcept {
+  const Inverse b(box);
+  const std::uint32_t* __restrict upper = list.upper_entries();
+  const std::uint32_t* __restrict owner = list.owner_data();
+  const std::uint32_t* __restrict neighbor = list.neighbor_data();
+  const std::uint32_t* __restrict mirror = list.mirror_data();
+  return core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
+    std::size_t count = 0;
+    for (std::size_t u = u0; u < u1; ++u) {
+      const std::uint32_t e = upper[u];
+      const bool t = overlapping<kX, kY, kZ>(x, y, z, radius, owner[e], neighbor[e], b.len, b.inv);
+      flags[mirror[e]] = t ? 1 : 0;
+      touching[count] = e;
+      count += t ? 1 : 0;
+    }
+    return count;
+  });
+}
+
+std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, const double* __restrict radius,
+                           const neighbor::VerletList& list, const core::Box& box, std::size_t first,
+                           std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
+                           std::uint32_t* __restrict touching) noexcept {
+  const Inverse b(box);
+  const std::uint32_t* __restrict lower = list.lower_entries();
+  const std::uint32_t* __restrict owner = list.owner_data();
+  const std::uint32_t* __restrict neighbor = list.neighbor_data();
+  return core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
+    std::size_t count = 0;
+    for (std::size_t l = l0; l < l1; ++l) {
+      const std::uint32_t e = lower[l];
+      const std::uint32_t j = neighbor[e];
+      // The upper entry of a partner in the block was just tested; one before the block
+      // is another thread's, and tested here the same way, as the pair (j, i).
+      const bool t = j >= first ? flags[e] != 0
+                                : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[e], b.len, b.inv);
+      touching[count] = e;
+      count += t ? 1 : 0;
+    }
+    return count;
   });
 }
 

@@ -1,9 +1,14 @@
-// The one loop over particle pairs of a block of particles. First a branch-free pass over
+// The loops over particle pairs of a block of particles. First a branch-free pass over
 // the block's Verlet-list entries picks those in contact (most entries are only within
 // the skin, and a branch per entry would be mispredicted half the time); then the contact
 // law (inlined, one per material pair) runs on those alone. Each particle accumulates
-// only its own force and torque, in list order, so the sums do not depend on how
-// particles are shared among threads.
+// only its own force and torque, in an order fixed by the list, so the sums do not
+// depend on how particles are shared among threads.
+//
+// pair_forces evaluates every entry, both (i, j) and (j, i): laws with a spring keep one
+// per entry. pair_forces_once, for laws without history, tests and evaluates each pair
+// once, from its upper entry (see VerletList), and hands the lower sphere's share to its
+// mirror entry.
 #pragma once
 
 #include <cmath>
@@ -14,6 +19,7 @@
 #include "shakebox/contact/contact_geometry.hpp"
 #include "shakebox/contact/kinematics_view.hpp"
 #include "shakebox/contact/law.hpp"
+#include "shakebox/contact/pair_scratch.hpp"
 #include "shakebox/core/box.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 
@@ -27,6 +33,22 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                              const std::uint32_t* __restrict neighbor, const core::Box& box,
                              std::size_t first, std::size_t last,
                              std::uint32_t* __restrict touching) noexcept;
+
+// Upper entries upper_entries()[u0 .. u1) in contact, written to touching (their number
+// returned); flags[mirror] says for each whether it touches.
+std::size_t touching_upper(const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, const double* __restrict radius,
+                           const neighbor::VerletList& list, const core::Box& box, std::size_t u0,
+                           std::size_t u1, std::uint8_t* __restrict flags,
+                           std::uint32_t* __restrict touching) noexcept;
+
+// Lower entries lower_entries()[l0 .. l1) of rows from `first` on in contact: from the
+// flags for partners from `first` on (touching_upper ran on their rows), else tested.
+std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, const double* __restrict radius,
+                           const neighbor::VerletList& list, const core::Box& box, std::size_t first,
+                           std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
+                           std::uint32_t* __restrict touching) noexcept;
 
 // Sets the block's forces and torques to the sum of its pair contacts, or adds that sum
 // to them (accumulate: the update pass left them at zero). touching is scratch space,
@@ -84,6 +106,81 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
     out.tz[i] += f.torque.z;
     stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
   }
+}
+
+// The same for laws without history, each pair evaluated once. flags and shares have one
+// slot per list entry (shared by the threads, each writing its own rows' slots). Sphere
+// i sums its upper entries' shares, then its lower entries', in row order: the same
+// order whatever the blocks, and every share comes from the one evaluation loop below,
+// so the sums are bit-identical for any thread count.
+template <class Law>
+void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
+                      const core::Box& box, const neighbor::VerletList& list, double timestep,
+                      std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
+                      PairScratch& scratch, const ForceView& out, OverlapStats& stats, bool accumulate) {
+  if (!accumulate) {
+    for (std::size_t i = first; i < last; ++i) {
+      out.fx[i] = 0.0;
+      out.fy[i] = 0.0;
+      out.fz[i] = 0.0;
+      out.tx[i] = 0.0;
+      out.ty[i] = 0.0;
+      out.tz[i] = 0.0;
+    }
+  }
+  if (first >= last) return;
+  const std::size_t u0 = list.upper_begin(first), u1 = list.upper_begin(last);
+  const std::size_t l0 = list.lower_begin(first), l1 = list.lower_begin(last);
+  if (scratch.upper_touching.size() < u1 - u0) scratch.upper_touching.resize(u1 - u0);
+  if (scratch.lower_touching.size() < l1 - l0) scratch.lower_touching.resize(l1 - l0);
+  const std::size_t nu = touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
+  const std::size_t nl =
+      touching_lower(k.x, k.y, k.z, k.radius, list, box, first, l0, l1, flags, scratch.lower_touching.data());
+  // The pairs to evaluate, each from its upper entry, with where its two shares go:
+  // the block's touching upper entries (j's share to the mirror, if j is in the block),
+  // and for each touching lower entry whose partner is before the block, that partner's
+  // upper entry (in another thread's rows; only the lower sphere's share is kept here).
+  const std::uint32_t* mirror = list.mirror_data();
+  scratch.evaluated.clear();
+  for (std::size_t c = 0; c < nu; ++c) {
+    const std::uint32_t e = scratch.upper_touching[c];
+    scratch.evaluated.push_back({e, e, list.neighbor(e) < last ? mirror[e] : PairScratch::kNone});
+  }
+  for (std::size_t c = 0; c < nl; ++c) {
+    const std::uint32_t e = scratch.lower_touching[c];
+    if (list.neighbor(e) < first) scratch.evaluated.push_back({mirror[e], PairScratch::kNone, e});
+  }
+  for (const auto& pair : scratch.evaluated) {
+    const std::size_t i = list.owner(pair.upper);  // i < j
+    const std::size_t j = list.neighbor(pair.upper);
+    const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
+                 box.minimum_image(k.z[i] - k.z[j], 2)};
+    const double distance = std::sqrt(dot(d, d));
+    const ContactGeometry g = pair_geometry(d, distance, k.radius[i], k.radius[j], {k.vx[i], k.vy[i], k.vz[i]},
+                                            {k.vx[j], k.vy[j], k.vz[j]}, {k.wx[i], k.wy[i], k.wz[i]},
+                                            {k.wx[j], k.wy[j], k.wz[j]}, timestep);
+    const PairContactForce f =
+        laws[static_cast<std::size_t>(k.material[i]) * material_count + static_cast<std::size_t>(k.material[j])]
+            .evaluate_pair(g);
+    if (pair.share_i != PairScratch::kNone) shares[pair.share_i] = {f.force, f.torque_i};
+    if (pair.share_j != PairScratch::kNone) shares[pair.share_j] = {-f.force, f.torque_j};
+    stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
+  }
+  auto add = [&](const std::uint32_t* touching, std::size_t count) {
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::uint32_t e = touching[c];
+      const std::size_t i = list.owner(e);
+      const PairShare& s = shares[e];
+      out.fx[i] += s.force.x;
+      out.fy[i] += s.force.y;
+      out.fz[i] += s.force.z;
+      out.tx[i] += s.torque.x;
+      out.ty[i] += s.torque.y;
+      out.tz[i] += s.torque.z;
+    }
+  };
+  add(scratch.upper_touching.data(), nu);
+  add(scratch.lower_touching.data(), nl);
 }
 
 }  // namespace shakebox::contact

@@ -19,10 +19,26 @@ struct RollingBrilliantovPoschel {
     const double s = spin > 0.0 ? coefficient * rolling_speed * normal_force / spin : 0.0;
     return g.spin_i * (-s);
   }
+  // The torques on both spheres: v_omega is the pair's, e_omega each sphere's own spin.
+  struct Pair {
+    Vec3 on_i, on_j;
+  };
+  [[nodiscard]] Pair torques(const ContactGeometry& g, double normal_force) const noexcept {
+    const double rolling_speed = norm(cross(g.spin_i * g.radius_i + g.spin_j * g.radius_j, g.normal));
+    const double c = coefficient * rolling_speed * normal_force;
+    const double spin_i = norm(g.spin_i), spin_j = norm(g.spin_j);
+    const double s_i = spin_i > 0.0 ? c / spin_i : 0.0;
+    const double s_j = spin_j > 0.0 ? c / spin_j : 0.0;
+    return {g.spin_i * (-s_i), g.spin_j * (-s_j)};
+  }
 };
 
 struct RollingNone {
+  struct Pair {
+    Vec3 on_i, on_j;
+  };
   [[nodiscard]] Vec3 torque(const ContactGeometry&, double) const noexcept { return {}; }
+  [[nodiscard]] Pair torques(const ContactGeometry&, double) const noexcept { return {}; }
 };
 
 }  // namespace shakebox::contact

@@ -31,6 +31,7 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
                                  std::size_t last, VerletRows& out) const {
   out.row_end.resize(last - first);
   std::size_t count_in_block = 0;  // out.neighbors is grown ahead and only its head used
+  std::size_t upper = 0;
   // Minimum images only along periodic axes: the corrections along closed ones were a
   // third of the candidate loop's arithmetic.
   const double lx = box.length[0], ly = box.length[1], lz = box.length[2];
@@ -64,11 +65,14 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
         // Branch-free append: about half the candidates are in range, a branch on it
         // would be mispredicted as often.
         out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);
-        count_in_block += dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
+        const std::size_t in_range = dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
+        count_in_block += in_range;
+        upper += in_range & (j > i ? 1 : 0);
       }
     }
     out.row_end[i - first] = count_in_block;
   }
+  out.upper = upper;
 }
 
 void VerletList::resize(std::size_t n, std::size_t entries) {
@@ -76,20 +80,57 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
   offsets_[n] = entries;
   neighbors_.resize(entries);
   owners_.resize(entries);
+  mirror_.resize(entries);
+  // Each pair has one upper and one lower entry.
+  upper_offsets_.resize(n + 1);
+  upper_offsets_[n] = entries / 2;
+  upper_entries_.resize(entries / 2);
+  lower_entries_.resize(entries / 2);
 }
 
-void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size_t base) noexcept {
+void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size_t base,
+                            std::size_t upper_base) noexcept {
   const std::size_t used = rows.entries();
   std::copy(rows.neighbors.begin(), rows.neighbors.begin() + static_cast<std::ptrdiff_t>(used),
             neighbors_.begin() + static_cast<std::ptrdiff_t>(base));
   // Only the block's own slots are written (its rows' beginnings, not the end of its last
   // row, which is where the next block begins), so blocks can be placed at the same time.
-  std::size_t e = base;
+  std::size_t e = base, u = upper_base, l = base - upper_base;
   for (std::size_t k = 0; k < rows.row_end.size(); ++k) {
-    offsets_[first + k] = e;
+    const auto i = static_cast<std::uint32_t>(first + k);
+    offsets_[i] = e;
+    upper_offsets_[i] = u;
     const std::size_t end = base + rows.row_end[k];
-    for (; e < end; ++e) owners_[e] = static_cast<std::uint32_t>(first + k);
+    for (; e < end; ++e) {
+      owners_[e] = i;
+      if (neighbors_[e] > i) upper_entries_[u++] = static_cast<std::uint32_t>(e);
+      else lower_entries_[l++] = static_cast<std::uint32_t>(e);
+    }
   }
+}
+
+void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
+  for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+      const std::uint32_t j = neighbors_[e];
+      std::size_t f = offsets_[j];
+      while (neighbors_[f] != i) ++f;  // the list is symmetric: (j, i) is in row j
+      mirror_[e] = static_cast<std::uint32_t>(f);
+    }
+  }
+}
+
+void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
+  const std::size_t n = offsets.size() - 1;
+  VerletRows rows;
+  rows.neighbors = std::move(neighbors);
+  rows.row_end.assign(offsets.begin() + 1, offsets.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t e = offsets[i]; e < offsets[i + 1]; ++e) rows.upper += rows.neighbors[e] > i ? 1 : 0;
+  }
+  resize(n, rows.entries());
+  place_rows(rows, 0, 0, 0);
+  link_mirrors(0, n);
 }
 
 void VerletList::build(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
@@ -99,7 +140,8 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
   VerletRows rows;
   collect_rows(cells, box, x, y, z, radius, skin, order, start, 0, n, rows);
   resize(n, rows.entries());
-  place_rows(rows, 0, 0);
+  place_rows(rows, 0, 0, 0);
+  link_mirrors(0, n);
 }
 
 }  // namespace shakebox::neighbor

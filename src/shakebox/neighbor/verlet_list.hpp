@@ -17,6 +17,7 @@ namespace shakebox::neighbor {
 struct VerletRows {
   std::vector<std::uint32_t> neighbors;  // the first entries() are the rows, the rest scratch
   std::vector<std::size_t> row_end;      // cumulative entry count after each particle of the block
+  std::size_t upper = 0;                 // entries whose neighbour has the higher index
   [[nodiscard]] std::size_t entries() const noexcept { return row_end.empty() ? 0 : row_end.back(); }
 };
 
@@ -39,7 +40,11 @@ class VerletList {
   void resize(std::size_t n, std::size_t entries);
   // Writes entries base... and the beginnings of rows first...; a row's end, the next
   // row's beginning, may belong to another block: read it only once all are placed.
-  void place_rows(const VerletRows& rows, std::size_t first, std::size_t base) noexcept;
+  // upper_base: the block's first slot among the upper entries (the sum of the earlier
+  // blocks' rows.upper).
+  void place_rows(const VerletRows& rows, std::size_t first, std::size_t base, std::size_t upper_base) noexcept;
+  // Once every block is placed: each entry's mirror for rows [first, last), in parallel.
+  void link_mirrors(std::size_t first, std::size_t last) noexcept;
 
   [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
   [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
@@ -51,15 +56,19 @@ class VerletList {
   [[nodiscard]] std::size_t entries() const noexcept { return neighbors_.size(); }
   [[nodiscard]] const std::vector<std::uint32_t>& neighbors() const noexcept { return neighbors_; }
   [[nodiscard]] const std::vector<std::size_t>& offsets() const noexcept { return offsets_; }
+
+  // Each pair appears twice, as (i, j) in row i and (j, i) in row j. The entry whose
+  // neighbour has the higher index is its upper entry, the other its lower entry; the
+  // mirror of an entry is the pair's other one. Upper and lower entries of rows [i, k)
+  // are, in row order, upper_entries()[upper_begin(i) .. upper_begin(k)) and
+  // lower_entries()[lower_begin(i) .. lower_begin(k)).
+  [[nodiscard]] std::size_t upper_begin(std::size_t i) const noexcept { return upper_offsets_[i]; }
+  [[nodiscard]] std::size_t lower_begin(std::size_t i) const noexcept { return offsets_[i] - upper_offsets_[i]; }
+  [[nodiscard]] const std::uint32_t* upper_entries() const noexcept { return upper_entries_.data(); }
+  [[nodiscard]] const std::uint32_t* lower_entries() const noexcept { return lower_entries_.data(); }
+  [[nodiscard]] const std::uint32_t* mirror_data() const noexcept { return mirror_.data(); }
   // A list saved earlier (checkpoints), taken as it is.
-  void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
-    offsets_ = std::move(offsets);
-    neighbors_ = std::move(neighbors);
-    owners_.resize(neighbors_.size());
-    for (std::size_t i = 0; i + 1 < offsets_.size(); ++i) {
-      for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) owners_[e] = static_cast<std::uint32_t>(i);
-    }
-  }
+  void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors);
 
  private:
   template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
@@ -71,6 +80,8 @@ class VerletList {
   std::vector<std::size_t> offsets_{0};
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint32_t> owners_;
+  std::vector<std::size_t> upper_offsets_{0};
+  std::vector<std::uint32_t> upper_entries_, lower_entries_, mirror_;
   std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
 };
 

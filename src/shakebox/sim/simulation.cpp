@@ -122,6 +122,8 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   y_ref_ = std::move(st.y_ref);
   z_ref_ = std::move(st.z_ref);
   list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors));
+  pair_flags_.resize(list_.entries());
+  pair_shares_.resize(list_.entries());
   pair_history_ = std::move(st.pair_history);
   wall_history_ = std::move(st.wall_history);
   list_builds_ = st.list_builds;
@@ -193,6 +195,7 @@ void Simulation::rebuild_list() {
   rebuild_size(1);
   rebuild_place(slots_[0], 0, n);
   rebuild_end();
+  list_.link_mirrors(0, n);
 }
 
 void Simulation::rebuild_begin() {
@@ -233,18 +236,22 @@ void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t l
 }
 
 void Simulation::rebuild_size(int team) {
-  std::size_t entries = 0;
+  std::size_t entries = 0, upper = 0;
   for (int t = 0; t < team; ++t) {
     ThreadSlot& slot = slots_[static_cast<std::size_t>(t)];
     slot.row_base = entries;
+    slot.upper_base = upper;
     entries += slot.rows.entries();
+    upper += slot.rows.upper;
   }
   list_.resize(p_.size(), entries);
+  pair_flags_.resize(entries);
+  pair_shares_.resize(entries);
   if (has_history_) new_history_.assign(entries, {});
 }
 
 void Simulation::rebuild_place(const ThreadSlot& slot, std::size_t first, std::size_t last) {
-  list_.place_rows(slot.rows, first, slot.row_base);
+  list_.place_rows(slot.rows, first, slot.row_base, slot.upper_base);
   if (has_history_) {
     // Carry each contact's spring over to the new list, matching partners by old index.
     const std::size_t old_rows = old_list_.offsets().size();
@@ -288,13 +295,16 @@ void Simulation::rebuild_end() {
 }
 
 template <class Law>
-void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last,
-                            contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
-                            bool accumulate) {
-  typename Law::State* history = nullptr;
-  if constexpr (Law::has_history) history = pair_history_.data();
-  contact::pair_forces(laws.pair.data(), particle_material_count_, law_view(), box_, list_, history,
-                       settings_.timestep, first, last, touching, force_view(), stats, accumulate);
+void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
+                            contact::OverlapStats& stats, bool accumulate) {
+  if constexpr (Law::has_history) {
+    contact::pair_forces(laws.pair.data(), particle_material_count_, law_view(), box_, list_, pair_history_.data(),
+                         settings_.timestep, first, last, slot.touching, force_view(), stats, accumulate);
+  } else {
+    contact::pair_forces_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
+                              settings_.timestep, first, last, pair_flags_.data(), pair_shares_.data(), slot.pairs,
+                              force_view(), stats, accumulate);
+  }
 }
 
 template <class Law>
@@ -338,7 +348,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   if (slots_.size() < static_cast<std::size_t>(requested)) slots_.resize(static_cast<std::size_t>(requested));
   if (!forces_current_) {
     PhaseClock clock;
-    pair_phase(laws, 0, n, overlaps_, slots_[0].touching);
+    pair_phase(laws, 0, n, slots_[0], overlaps_);
     clock.lap(timers_.pairs);
     place_planes(time(), 0, n, slots_[0].planes_at);
     wall_phase(laws, slots_[0].planes_at, 0, n, overlaps_);
@@ -370,7 +380,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     for (std::int64_t s = 0; s < steps; ++s) {
       // Forces of step s (those of step 0 are already there).
       if (s > 0) {
-        pair_phase(laws, first, last, slot.overlaps, slot.touching, true);
+        pair_phase(laws, first, last, slot, slot.overlaps, true);
         lap(local.pairs);
         // Pairs read the neighbours' positions and velocities, which the pass below moves.
 #pragma omp barrier
@@ -435,10 +445,12 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
 #pragma omp barrier
 #pragma omp single
         rebuild_end();
+        // Each thread's pair pass reads the mirrors of its own rows only.
+        list_.link_mirrors(first, last);
         lap(local.neighbor);
       }
     }
-    pair_phase(laws, first, last, slot.overlaps, slot.touching, true);
+    pair_phase(laws, first, last, slot, slot.overlaps, true);
     lap(local.pairs);
     place_planes(time_of(steps), first, last, slot.planes_at);
     wall_phase(laws, slot.planes_at, first, last, slot.overlaps);

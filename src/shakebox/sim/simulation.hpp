@@ -14,6 +14,7 @@
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/kinematics_view.hpp"
 #include "shakebox/contact/law_choice.hpp"
+#include "shakebox/contact/pair_scratch.hpp"
 #include "shakebox/core/box.hpp"
 #include "shakebox/core/particles.hpp"
 #include "shakebox/integrate/scheme.hpp"
@@ -108,16 +109,17 @@ class Simulation {
   struct alignas(64) ThreadSlot {
     neighbor::DisplacementBounds moved;
     contact::OverlapStats overlaps;
-    std::vector<std::uint32_t> touching;  // pair kernel scratch
+    std::vector<std::uint32_t> touching;  // pair kernel scratch (laws with history)
+    contact::PairScratch pairs;           // pair kernel scratch (laws without)
     neighbor::VerletRows rows;            // this block's rows of a list build
     std::size_t row_base = 0;             // where they go in the list
+    std::size_t upper_base = 0;           // where their upper entries go
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
   };
 
   template <class Law>
-  void pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last,
-                  contact::OverlapStats& stats, std::vector<std::uint32_t>& touching,
-                  bool accumulate = false);
+  void pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
+                  contact::OverlapStats& stats, bool accumulate = false);
   template <class Law>
   void wall_phase(const LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
                   std::size_t first, std::size_t last, contact::OverlapStats& stats);
@@ -163,6 +165,9 @@ class Simulation {
   neighbor::PlaneCandidates plane_candidates_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
   std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
+  // One slot per list entry for laws evaluated once per pair (contact::pair_forces_once).
+  std::vector<std::uint8_t> pair_flags_;
+  std::vector<contact::PairShare> pair_shares_;
   std::vector<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
   std::int64_t list_builds_ = 0;
 

@@ -1,0 +1,29 @@
+// What contact::pair_forces_once keeps between its loops: per list entry, and per thread.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shakebox/core/vec3.hpp"
+
+namespace shakebox::contact {
+
+// One sphere's share of a pair contact.
+struct PairShare {
+  core::Vec3 force;   // [N]
+  core::Vec3 torque;  // [N m]
+};
+
+// pair_forces_once's scratch: per thread, grown only when the list grows.
+struct PairScratch {
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  struct Evaluated {
+    std::uint32_t upper;    // the pair's upper entry
+    std::uint32_t share_i;  // where the upper sphere's share goes, or kNone
+    std::uint32_t share_j;  // where the lower sphere's share goes, or kNone
+  };
+  std::vector<std::uint32_t> upper_touching, lower_touching;
+  std::vector<Evaluated> evaluated;
+};
+
+}  // namespace shakebox::contact

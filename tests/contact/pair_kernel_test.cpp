@@ -1,0 +1,138 @@
+// The pair kernels on a crowded random packing: evaluating each pair once
+// (pair_forces_once) gives the forces of evaluating every entry (pair_forces) to rounding,
+// bit-identically for any split into blocks, and conserves momentum.
+#include "shakebox/contact/pair_kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "shakebox/contact/law_choice.hpp"
+#include "shakebox/core/rng.hpp"
+#include "shakebox/neighbor/link_cells.hpp"
+
+using namespace shakebox;
+
+namespace {
+
+using Law = contact::ContactLaw<contact::NormalHertzViscoelastic, contact::TangentialHaffWerner,
+                                contact::RollingBrilliantovPoschel>;
+
+struct Packing {
+  core::Box box;
+  std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, r;
+  std::vector<std::int32_t> material;
+  neighbor::VerletList list;
+  contact::KinematicsView view() const {
+    return {x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), wx.data(), wy.data(), wz.data(),
+            r.data(), material.data()};
+  }
+};
+
+// n spheres of the reference radii, random positions and motions, periodic in x and y.
+Packing crowded(std::size_t n, std::uint64_t seed) {
+  Packing p;
+  p.box.length = {0.012, 0.008, 0.002};
+  p.box.periodic = {true, true, false};
+  core::Rng rng(seed);
+  for (auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.r}) a->resize(n);
+  p.material.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = rng.uniform(0, p.box.length[0]);
+    p.y[i] = rng.uniform(0, p.box.length[1]);
+    p.z[i] = rng.uniform(0, p.box.length[2]);
+    p.r[i] = rng.uniform(2.5e-4, 5e-4);
+    p.vx[i] = rng.uniform(-0.1, 0.1);
+    p.vy[i] = rng.uniform(-0.1, 0.1);
+    p.vz[i] = rng.uniform(-0.1, 0.1);
+    p.wx[i] = rng.uniform(-100, 100);
+    p.wy[i] = rng.uniform(-100, 100);
+    p.wz[i] = rng.uniform(-100, 100);
+  }
+  const double skin = 2e-4;
+  neighbor::LinkCells cells(p.box, 2 * 5e-4 + skin);
+  std::vector<std::size_t> order, start;
+  cells.bin(p.x.data(), p.y.data(), p.z.data(), n, order, start);
+  p.list.build(cells, p.box, p.x.data(), p.y.data(), p.z.data(), p.r.data(), n, skin, order, start);
+  return p;
+}
+
+struct Forces {
+  std::vector<double> fx, fy, fz, tx, ty, tz;
+  explicit Forces(std::size_t n) : fx(n), fy(n), fz(n), tx(n), ty(n), tz(n) {}
+  contact::ForceView view() { return {fx.data(), fy.data(), fz.data(), tx.data(), ty.data(), tz.data()}; }
+};
+
+Law reference_law() {
+  contact::ContactParameters c;
+  c.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
+  c.dissipation = 8.5e-6;
+  c.friction = 0.7;
+  c.tangential_damping = 0.007;
+  c.rolling_friction = 8.5e-6;
+  return contact::law_from_parameters<Law>(contact::LawSelection{}, c);
+}
+
+// pair_forces_once over the blocks [bounds[b], bounds[b + 1]) one after another.
+Forces once_in_blocks(const Packing& p, const std::vector<std::size_t>& bounds) {
+  const std::size_t n = p.x.size();
+  Forces f(n);
+  const Law law = reference_law();
+  std::vector<std::uint8_t> flags(p.list.entries());
+  std::vector<contact::PairShare> shares(p.list.entries());
+  for (std::size_t b = 0; b + 1 < bounds.size(); ++b) {
+    contact::PairScratch scratch;
+    contact::OverlapStats stats;
+    contact::pair_forces_once(&law, 1, p.view(), p.box, p.list, 1e-6, bounds[b], bounds[b + 1], flags.data(),
+                              shares.data(), scratch, f.view(), stats, false);
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST(PairForcesOnce, MatchesEveryEntryEvaluatedAndConservesMomentum) {
+  const Packing p = crowded(400, 3);
+  const std::size_t n = p.x.size();
+  const Law law = reference_law();
+  Forces full(n);
+  std::vector<std::uint32_t> touching;
+  contact::OverlapStats full_stats;
+  contact::pair_forces<Law>(&law, 1, p.view(), p.box, p.list, nullptr, 1e-6, 0, n, touching, full.view(),
+                            full_stats);
+  const Forces once = once_in_blocks(p, {0, n});
+  double scale = 0.0, torque_scale = 0.0, sum[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    scale = std::max(scale, std::hypot(full.fx[i], full.fy[i], full.fz[i]));
+    torque_scale = std::max(torque_scale, std::hypot(full.tx[i], full.ty[i], full.tz[i]));
+    sum[0] += once.fx[i];
+    sum[1] += once.fy[i];
+    sum[2] += once.fz[i];
+  }
+  ASSERT_GT(scale, 0.0);
+  ASSERT_GT(torque_scale, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_NEAR(once.fx[i], full.fx[i], 1e-12 * scale) << i;
+    ASSERT_NEAR(once.fy[i], full.fy[i], 1e-12 * scale) << i;
+    ASSERT_NEAR(once.fz[i], full.fz[i], 1e-12 * scale) << i;
+    ASSERT_NEAR(once.tx[i], full.tx[i], 1e-12 * torque_scale) << i;
+    ASSERT_NEAR(once.ty[i], full.ty[i], 1e-12 * torque_scale) << i;
+    ASSERT_NEAR(once.tz[i], full.tz[i], 1e-12 * torque_scale) << i;
+  }
+  // Each pair's forces are exactly opposite: only the summation's rounding remains.
+  for (double s : sum) EXPECT_NEAR(s, 0.0, 1e-12 * scale * static_cast<double>(n));
+}
+
+TEST(PairForcesOnce, AnySplitIntoBlocksGivesTheSameBits) {
+  const Packing p = crowded(400, 11);
+  const std::size_t n = p.x.size();
+  const Forces whole = once_in_blocks(p, {0, n});
+  const Forces split = once_in_blocks(p, {0, 1, 133, 134, 290, n});  // uneven, single-particle blocks
+  EXPECT_EQ(whole.fx, split.fx);
+  EXPECT_EQ(whole.fy, split.fy);
+  EXPECT_EQ(whole.fz, split.fz);
+  EXPECT_EQ(whole.tx, split.tx);
+  EXPECT_EQ(whole.ty, split.ty);
+  EXPECT_EQ(whole.tz, split.tz);
+}
