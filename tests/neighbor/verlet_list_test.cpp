@@ -133,9 +133,11 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
     ASSERT_EQ(blocks.owner(e), whole.owner(e)) << e;
     ASSERT_EQ(blocks.mirror_data()[e], whole.mirror_data()[e]) << e;
   }
-  for (std::size_t k = 0; k < whole.entries() / 2; ++k) {
-    ASSERT_EQ(blocks.upper_entries()[k], whole.upper_entries()[k]) << k;
-    ASSERT_EQ(blocks.lower_entries()[k], whole.lower_entries()[k]) << k;
+  for (const auto half : {&neighbor::VerletList::upper, &neighbor::VerletList::lower}) {
+    EXPECT_EQ((blocks.*half)().entry, (whole.*half)().entry);
+    EXPECT_EQ((blocks.*half)().owner, (whole.*half)().owner);
+    EXPECT_EQ((blocks.*half)().neighbor, (whole.*half)().neighbor);
+    EXPECT_EQ((blocks.*half)().other, (whole.*half)().other);
   }
   for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(blocks.upper_begin(i), whole.upper_begin(i)) << i;
 }
@@ -167,11 +169,26 @@ TEST(VerletList, UpperAndLowerEntriesAreMirrors) {
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
       (list.neighbor(e) > i ? upper : lower).push_back(static_cast<std::uint32_t>(e));
     }
-    const std::vector<std::uint32_t> got_upper(list.upper_entries() + list.upper_begin(i),
-                                               list.upper_entries() + list.upper_begin(i + 1));
-    const std::vector<std::uint32_t> got_lower(list.lower_entries() + list.lower_begin(i),
-                                               list.lower_entries() + list.lower_begin(i + 1));
-    ASSERT_EQ(got_upper, upper) << i;
-    ASSERT_EQ(got_lower, lower) << i;
+    const auto& u = list.upper().entry;
+    const auto& l = list.lower().entry;
+    ASSERT_EQ(std::vector<std::uint32_t>(u.begin() + static_cast<std::ptrdiff_t>(list.upper_begin(i)),
+                                         u.begin() + static_cast<std::ptrdiff_t>(list.upper_begin(i + 1))),
+              upper)
+        << i;
+    ASSERT_EQ(std::vector<std::uint32_t>(l.begin() + static_cast<std::ptrdiff_t>(list.lower_begin(i)),
+                                         l.begin() + static_cast<std::ptrdiff_t>(list.lower_begin(i + 1))),
+              lower)
+        << i;
+  }
+  // What the pair loops read of each half: owner, partner and the way to the mirror.
+  for (std::size_t k = 0; k < list.entries() / 2; ++k) {
+    const std::uint32_t e = list.upper().entry[k];
+    ASSERT_EQ(list.upper().owner[k], list.owner(e));
+    ASSERT_EQ(list.upper().neighbor[k], list.neighbor(e));
+    ASSERT_EQ(list.upper().other[k], mirror[e]);
+    const std::uint32_t f = list.lower().entry[k];
+    ASSERT_EQ(list.lower().owner[k], list.owner(f));
+    ASSERT_EQ(list.lower().neighbor[k], list.neighbor(f));
+    ASSERT_EQ(list.upper().entry[list.lower().other[k]], mirror[f]);
   }
 }

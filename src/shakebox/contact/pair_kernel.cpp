@@ -56,17 +56,14 @@ std::size_t touching_upper(const double* __restrict x, const double* __restrict 
                            std::size_t u1, std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept {
   const Inverse b(box);
-  const std::uint32_t* __restrict upper = list.upper_entries();
-  const std::uint32_t* __restrict owner = list.owner_data();
-  const std::uint32_t* __restrict neighbor = list.neighbor_data();
-  const std::uint32_t* __restrict mirror = list.mirror_data();
+  const std::uint32_t* __restrict owner = list.upper().owner.data();
+  const std::uint32_t* __restrict neighbor = list.upper().neighbor.data();
   return core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
     std::size_t count = 0;
     for (std::size_t u = u0; u < u1; ++u) {
-      const std::uint32_t e = upper[u];
-      const bool t = overlapping<kX, kY, kZ>(x, y, z, radius, owner[e], neighbor[e], b.len, b.inv);
-      flags[mirror[e]] = t ? 1 : 0;
-      touching[count] = e;
+      const bool t = overlapping<kX, kY, kZ>(x, y, z, radius, owner[u], neighbor[u], b.len, b.inv);
+      flags[u] = t ? 1 : 0;
+      touching[count] = static_cast<std::uint32_t>(u);
       count += t ? 1 : 0;
     }
     return count;
@@ -79,19 +76,18 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
                            std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept {
   const Inverse b(box);
-  const std::uint32_t* __restrict lower = list.lower_entries();
-  const std::uint32_t* __restrict owner = list.owner_data();
-  const std::uint32_t* __restrict neighbor = list.neighbor_data();
+  const std::uint32_t* __restrict owner = list.lower().owner.data();
+  const std::uint32_t* __restrict neighbor = list.lower().neighbor.data();
+  const std::uint32_t* __restrict upper = list.lower().other.data();
   return core::with_periodic_axes(box, [&]<bool kX, bool kY, bool kZ>() {
     std::size_t count = 0;
     for (std::size_t l = l0; l < l1; ++l) {
-      const std::uint32_t e = lower[l];
-      const std::uint32_t j = neighbor[e];
+      const std::uint32_t j = neighbor[l];
       // The upper entry of a partner in the block was just tested; one before the block
       // is another thread's, and tested here the same way, as the pair (j, i).
-      const bool t = j >= first ? flags[e] != 0
-                                : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[e], b.len, b.inv);
-      touching[count] = e;
+      const bool t = j >= first ? flags[upper[l]] != 0
+                                : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[l], b.len, b.inv);
+      touching[count] = static_cast<std::uint32_t>(l);
       count += t ? 1 : 0;
     }
     return count;

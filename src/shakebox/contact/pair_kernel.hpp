@@ -34,15 +34,15 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                              std::size_t first, std::size_t last,
                              std::uint32_t* __restrict touching) noexcept;
 
-// Upper entries upper_entries()[u0 .. u1) in contact, written to touching (their number
-// returned); flags[mirror] says for each whether it touches.
+// Positions u0 .. u1 of the list's upper entries in contact, written to touching (their
+// number returned); flags[u] says for each whether it touches.
 std::size_t touching_upper(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t u0,
                            std::size_t u1, std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept;
 
-// Lower entries lower_entries()[l0 .. l1) of rows from `first` on in contact: from the
+// Positions l0 .. l1 of the lower entries (rows from `first` on) in contact: from the
 // flags for partners from `first` on (touching_upper ran on their rows), else tested.
 std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
@@ -108,8 +108,8 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
   }
 }
 
-// The same for laws without history, each pair evaluated once. flags and shares have one
-// slot per list entry (shared by the threads, each writing its own rows' slots). Sphere
+// The same for laws without history, each pair evaluated once. flags has one slot per
+// upper entry, shares one per list entry (shared by the threads, each writing its own rows' slots). Sphere
 // i sums its upper entries' shares, then its lower entries', in row order: the same
 // order whatever the blocks, and every share comes from the one evaluation loop below,
 // so the sums are bit-identical for any thread count.
@@ -140,19 +140,20 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
   // the block's touching upper entries (j's share to the mirror, if j is in the block),
   // and for each touching lower entry whose partner is before the block, that partner's
   // upper entry (in another thread's rows; only the lower sphere's share is kept here).
-  const std::uint32_t* mirror = list.mirror_data();
+  const neighbor::ListHalf& upper = list.upper();
+  const neighbor::ListHalf& lower = list.lower();
   scratch.evaluated.clear();
   for (std::size_t c = 0; c < nu; ++c) {
-    const std::uint32_t e = scratch.upper_touching[c];
-    scratch.evaluated.push_back({e, e, list.neighbor(e) < last ? mirror[e] : PairScratch::kNone});
+    const std::uint32_t u = scratch.upper_touching[c];
+    scratch.evaluated.push_back({u, upper.entry[u], upper.neighbor[u] < last ? upper.other[u] : PairScratch::kNone});
   }
   for (std::size_t c = 0; c < nl; ++c) {
-    const std::uint32_t e = scratch.lower_touching[c];
-    if (list.neighbor(e) < first) scratch.evaluated.push_back({mirror[e], PairScratch::kNone, e});
+    const std::uint32_t l = scratch.lower_touching[c];
+    if (lower.neighbor[l] < first) scratch.evaluated.push_back({lower.other[l], PairScratch::kNone, lower.entry[l]});
   }
   for (const auto& pair : scratch.evaluated) {
-    const std::size_t i = list.owner(pair.upper);  // i < j
-    const std::size_t j = list.neighbor(pair.upper);
+    const std::size_t i = upper.owner[pair.upper];  // i < j
+    const std::size_t j = upper.neighbor[pair.upper];
     const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
                  box.minimum_image(k.z[i] - k.z[j], 2)};
     const double distance = std::sqrt(dot(d, d));
@@ -166,11 +167,11 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
     if (pair.share_j != PairScratch::kNone) shares[pair.share_j] = {-f.force, f.torque_j};
     stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
   }
-  auto add = [&](const std::uint32_t* touching, std::size_t count) {
+  auto add = [&](const neighbor::ListHalf& half, const std::uint32_t* touching, std::size_t count) {
     for (std::size_t c = 0; c < count; ++c) {
-      const std::uint32_t e = touching[c];
-      const std::size_t i = list.owner(e);
-      const PairShare& s = shares[e];
+      const std::uint32_t k = touching[c];
+      const std::size_t i = half.owner[k];
+      const PairShare& s = shares[half.entry[k]];
       out.fx[i] += s.force.x;
       out.fy[i] += s.force.y;
       out.fz[i] += s.force.z;
@@ -179,8 +180,8 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
       out.tz[i] += s.torque.z;
     }
   };
-  add(scratch.upper_touching.data(), nu);
-  add(scratch.lower_touching.data(), nl);
+  add(upper, scratch.upper_touching.data(), nu);
+  add(lower, scratch.lower_touching.data(), nl);
 }
 
 }  // namespace shakebox::contact

@@ -18,7 +18,7 @@ struct PairShare {
 struct PairScratch {
   static constexpr std::uint32_t kNone = 0xffffffffu;
   struct Evaluated {
-    std::uint32_t upper;    // the pair's upper entry
+    std::uint32_t upper;    // the pair's upper entry, as a position among the upper ones
     std::uint32_t share_i;  // where the upper sphere's share goes, or kNone
     std::uint32_t share_j;  // where the lower sphere's share goes, or kNone
   };

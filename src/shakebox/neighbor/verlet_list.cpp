@@ -84,8 +84,9 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
   // Each pair has one upper and one lower entry.
   upper_offsets_.resize(n + 1);
   upper_offsets_[n] = entries / 2;
-  upper_entries_.resize(entries / 2);
-  lower_entries_.resize(entries / 2);
+  upper_.resize(entries / 2);
+  lower_.resize(entries / 2);
+  upper_position_.resize(entries);
 }
 
 void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size_t base,
@@ -103,8 +104,14 @@ void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size
     const std::size_t end = base + rows.row_end[k];
     for (; e < end; ++e) {
       owners_[e] = i;
-      if (neighbors_[e] > i) upper_entries_[u++] = static_cast<std::uint32_t>(e);
-      else lower_entries_[l++] = static_cast<std::uint32_t>(e);
+      const std::uint32_t j = neighbors_[e];
+      ListHalf& half = j > i ? upper_ : lower_;
+      std::size_t& k = j > i ? u : l;
+      if (j > i) upper_position_[e] = static_cast<std::uint32_t>(u);
+      half.entry[k] = static_cast<std::uint32_t>(e);
+      half.owner[k] = i;
+      half.neighbor[k] = j;
+      ++k;
     }
   }
 }
@@ -117,6 +124,11 @@ void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
       while (neighbors_[f] != i) ++f;  // the list is symmetric: (j, i) is in row j
       mirror_[e] = static_cast<std::uint32_t>(f);
     }
+  }
+  // Other rows' upper positions were written when their blocks were placed.
+  for (std::size_t u = upper_offsets_[first]; u < upper_offsets_[last]; ++u) upper_.other[u] = mirror_[upper_.entry[u]];
+  for (std::size_t l = lower_begin(first); l < lower_begin(last); ++l) {
+    lower_.other[l] = upper_position_[mirror_[lower_.entry[l]]];
   }
 }
 

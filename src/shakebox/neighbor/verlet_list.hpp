@@ -21,6 +21,23 @@ struct VerletRows {
   [[nodiscard]] std::size_t entries() const noexcept { return row_end.empty() ? 0 : row_end.back(); }
 };
 
+// One role's entries of the list (see VerletList::upper_begin), in row order, with what
+// the pair loops read of each, so that they stream instead of gathering.
+struct ListHalf {
+  std::vector<std::uint32_t> entry;     // the entry in the full list
+  std::vector<std::uint32_t> owner;     // the particle whose row holds it
+  std::vector<std::uint32_t> neighbor;  // its partner
+  // Upper entries: the mirror (a lower entry of the full list). Lower entries: where the
+  // mirror sits among the upper entries.
+  std::vector<std::uint32_t> other;
+  void resize(std::size_t k) {
+    entry.resize(k);
+    owner.resize(k);
+    neighbor.resize(k);
+    other.resize(k);
+  }
+};
+
 class VerletList {
  public:
   // Builds the list of particles binned by `cells` (order/start from LinkCells::bin).
@@ -60,12 +77,12 @@ class VerletList {
   // Each pair appears twice, as (i, j) in row i and (j, i) in row j. The entry whose
   // neighbour has the higher index is its upper entry, the other its lower entry; the
   // mirror of an entry is the pair's other one. Upper and lower entries of rows [i, k)
-  // are, in row order, upper_entries()[upper_begin(i) .. upper_begin(k)) and
-  // lower_entries()[lower_begin(i) .. lower_begin(k)).
+  // are, in row order, positions upper_begin(i) .. upper_begin(k) of upper() and
+  // lower_begin(i) .. lower_begin(k) of lower().
   [[nodiscard]] std::size_t upper_begin(std::size_t i) const noexcept { return upper_offsets_[i]; }
   [[nodiscard]] std::size_t lower_begin(std::size_t i) const noexcept { return offsets_[i] - upper_offsets_[i]; }
-  [[nodiscard]] const std::uint32_t* upper_entries() const noexcept { return upper_entries_.data(); }
-  [[nodiscard]] const std::uint32_t* lower_entries() const noexcept { return lower_entries_.data(); }
+  [[nodiscard]] const ListHalf& upper() const noexcept { return upper_; }
+  [[nodiscard]] const ListHalf& lower() const noexcept { return lower_; }
   [[nodiscard]] const std::uint32_t* mirror_data() const noexcept { return mirror_.data(); }
   // A list saved earlier (checkpoints), taken as it is.
   void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors);
@@ -81,7 +98,9 @@ class VerletList {
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint32_t> owners_;
   std::vector<std::size_t> upper_offsets_{0};
-  std::vector<std::uint32_t> upper_entries_, lower_entries_, mirror_;
+  ListHalf upper_, lower_;
+  std::vector<std::uint32_t> mirror_;
+  std::vector<std::uint32_t> upper_position_;  // of each upper entry, among the upper ones
   std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
 };
 
