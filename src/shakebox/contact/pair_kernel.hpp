@@ -50,6 +50,28 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
                            std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept;
 
+inline void clear_forces(const ForceView& out, std::size_t first, std::size_t last) noexcept {
+  for (std::size_t i = first; i < last; ++i) {
+    out.fx[i] = 0.0;
+    out.fy[i] = 0.0;
+    out.fz[i] = 0.0;
+    out.tx[i] = 0.0;
+    out.ty[i] = 0.0;
+    out.tz[i] = 0.0;
+  }
+}
+
+// The contact of spheres i and j seen from i (minimum image).
+inline ContactGeometry pair_geometry_of(const KinematicsView& k, const core::Box& box, std::size_t i,
+                                        std::size_t j, double timestep) noexcept {
+  const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
+               box.minimum_image(k.z[i] - k.z[j], 2)};
+  const double distance = std::sqrt(dot(d, d));
+  return pair_geometry(d, distance, k.radius[i], k.radius[j], {k.vx[i], k.vy[i], k.vz[i]},
+                       {k.vx[j], k.vy[j], k.vz[j]}, {k.wx[i], k.wy[i], k.wz[i]}, {k.wx[j], k.wy[j], k.wz[j]},
+                       timestep);
+}
+
 // Sets the block's forces and torques to the sum of its pair contacts, or adds that sum
 // to them (accumulate: the update pass left them at zero). touching is scratch space,
 // grown only when the list grows.
@@ -59,16 +81,7 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
                  typename Law::State* history, double timestep, std::size_t first,
                  std::size_t last, std::vector<std::uint32_t>& touching, const ForceView& out,
                  OverlapStats& stats, bool accumulate = false) {
-  if (!accumulate) {
-    for (std::size_t i = first; i < last; ++i) {
-      out.fx[i] = 0.0;
-      out.fy[i] = 0.0;
-      out.fz[i] = 0.0;
-      out.tx[i] = 0.0;
-      out.ty[i] = 0.0;
-      out.tz[i] = 0.0;
-    }
-  }
+  if (!accumulate) clear_forces(out, first, last);
   if (first >= last) return;
   const std::size_t e0 = list.begin(first), e1 = list.end(last - 1);
   if (touching.size() < e1 - e0) touching.resize(e1 - e0);
@@ -85,12 +98,7 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
     const std::size_t e = touching[c];
     const std::size_t i = list.owner(e);
     const std::size_t j = list.neighbor(e);
-    const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
-                 box.minimum_image(k.z[i] - k.z[j], 2)};
-    const double distance = std::sqrt(dot(d, d));
-    const ContactGeometry g = pair_geometry(d, distance, k.radius[i], k.radius[j], {k.vx[i], k.vy[i], k.vz[i]},
-                                            {k.vx[j], k.vy[j], k.vz[j]}, {k.wx[i], k.wy[i], k.wz[i]},
-                                            {k.wx[j], k.wy[j], k.wz[j]}, timestep);
+    const ContactGeometry g = pair_geometry_of(k, box, i, j, timestep);
     typename Law::State scratch{};
     typename Law::State& state = [&]() -> typename Law::State& {
       if constexpr (Law::has_history) return history[e]; else return scratch;
@@ -109,31 +117,23 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
 }
 
 // The same for laws without history, each pair evaluated once. flags has one slot per
-// upper entry, shares one per list entry (shared by the threads, each writing its own rows' slots). Sphere
-// i sums its upper entries' shares, then its lower entries', in row order: the same
-// order whatever the blocks, and every share comes from the one evaluation loop below,
-// so the sums are bit-identical for any thread count.
+// upper entry, shares one per list entry; both are shared by the threads, each writing
+// only its own rows' slots. Sphere i sums its upper entries' shares, then its lower
+// entries', in row order: the same order whatever the blocks, and every share comes
+// from the one evaluation loop below, so the sums are bit-identical for any thread count.
 template <class Law>
 void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
                       std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
                       PairScratch& scratch, const ForceView& out, OverlapStats& stats, bool accumulate) {
-  if (!accumulate) {
-    for (std::size_t i = first; i < last; ++i) {
-      out.fx[i] = 0.0;
-      out.fy[i] = 0.0;
-      out.fz[i] = 0.0;
-      out.tx[i] = 0.0;
-      out.ty[i] = 0.0;
-      out.tz[i] = 0.0;
-    }
-  }
+  if (!accumulate) clear_forces(out, first, last);
   if (first >= last) return;
   const std::size_t u0 = list.upper_begin(first), u1 = list.upper_begin(last);
   const std::size_t l0 = list.lower_begin(first), l1 = list.lower_begin(last);
   if (scratch.upper_touching.size() < u1 - u0) scratch.upper_touching.resize(u1 - u0);
   if (scratch.lower_touching.size() < l1 - l0) scratch.lower_touching.resize(l1 - l0);
-  const std::size_t nu = touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
+  const std::size_t nu =
+      touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
   const std::size_t nl =
       touching_lower(k.x, k.y, k.z, k.radius, list, box, first, l0, l1, flags, scratch.lower_touching.data());
   // The pairs to evaluate, each from its upper entry, with where its two shares go:
@@ -145,21 +145,19 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
   scratch.evaluated.clear();
   for (std::size_t c = 0; c < nu; ++c) {
     const std::uint32_t u = scratch.upper_touching[c];
-    scratch.evaluated.push_back({u, upper.entry[u], upper.neighbor[u] < last ? upper.other[u] : PairScratch::kNone});
+    const std::uint32_t share_j = upper.neighbor[u] < last ? upper.other[u] : PairScratch::kNone;
+    scratch.evaluated.push_back({u, upper.entry[u], share_j});
   }
   for (std::size_t c = 0; c < nl; ++c) {
     const std::uint32_t l = scratch.lower_touching[c];
-    if (lower.neighbor[l] < first) scratch.evaluated.push_back({lower.other[l], PairScratch::kNone, lower.entry[l]});
+    if (lower.neighbor[l] < first) {
+      scratch.evaluated.push_back({lower.other[l], PairScratch::kNone, lower.entry[l]});
+    }
   }
   for (const auto& pair : scratch.evaluated) {
     const std::size_t i = upper.owner[pair.upper];  // i < j
     const std::size_t j = upper.neighbor[pair.upper];
-    const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
-                 box.minimum_image(k.z[i] - k.z[j], 2)};
-    const double distance = std::sqrt(dot(d, d));
-    const ContactGeometry g = pair_geometry(d, distance, k.radius[i], k.radius[j], {k.vx[i], k.vy[i], k.vz[i]},
-                                            {k.vx[j], k.vy[j], k.vz[j]}, {k.wx[i], k.wy[i], k.wz[i]},
-                                            {k.wx[j], k.wy[j], k.wz[j]}, timestep);
+    const ContactGeometry g = pair_geometry_of(k, box, i, j, timestep);
     const PairContactForce f =
         laws[static_cast<std::size_t>(k.material[i]) * material_count + static_cast<std::size_t>(k.material[j])]
             .evaluate_pair(g);
@@ -169,9 +167,9 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
   }
   auto add = [&](const neighbor::ListHalf& half, const std::uint32_t* touching, std::size_t count) {
     for (std::size_t c = 0; c < count; ++c) {
-      const std::uint32_t k = touching[c];
-      const std::size_t i = half.owner[k];
-      const PairShare& s = shares[half.entry[k]];
+      const std::uint32_t at = touching[c];
+      const std::size_t i = half.owner[at];
+      const PairShare& s = shares[half.entry[at]];
       out.fx[i] += s.force.x;
       out.fy[i] += s.force.y;
       out.fz[i] += s.force.z;

@@ -106,12 +106,12 @@ void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size
       owners_[e] = i;
       const std::uint32_t j = neighbors_[e];
       ListHalf& half = j > i ? upper_ : lower_;
-      std::size_t& k = j > i ? u : l;
+      std::size_t& next = j > i ? u : l;
       if (j > i) upper_position_[e] = static_cast<std::uint32_t>(u);
-      half.entry[k] = static_cast<std::uint32_t>(e);
-      half.owner[k] = i;
-      half.neighbor[k] = j;
-      ++k;
+      half.entry[next] = static_cast<std::uint32_t>(e);
+      half.owner[next] = i;
+      half.neighbor[next] = j;
+      ++next;
     }
   }
 }
@@ -126,7 +126,9 @@ void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
     }
   }
   // Other rows' upper positions were written when their blocks were placed.
-  for (std::size_t u = upper_offsets_[first]; u < upper_offsets_[last]; ++u) upper_.other[u] = mirror_[upper_.entry[u]];
+  for (std::size_t u = upper_offsets_[first]; u < upper_offsets_[last]; ++u) {
+    upper_.other[u] = mirror_[upper_.entry[u]];
+  }
   for (std::size_t l = lower_begin(first); l < lower_begin(last); ++l) {
     lower_.other[l] = upper_position_[mirror_[lower_.entry[l]]];
   }

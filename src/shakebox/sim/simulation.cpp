@@ -122,7 +122,7 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   y_ref_ = std::move(st.y_ref);
   z_ref_ = std::move(st.z_ref);
   list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors));
-  pair_flags_.resize(list_.entries());
+  pair_flags_.resize(list_.entries() / 2);
   pair_shares_.resize(list_.entries());
   pair_history_ = std::move(st.pair_history);
   wall_history_ = std::move(st.wall_history);
@@ -245,7 +245,7 @@ void Simulation::rebuild_size(int team) {
     upper += slot.rows.upper;
   }
   list_.resize(p_.size(), entries);
-  pair_flags_.resize(entries);
+  pair_flags_.resize(entries / 2);  // one per upper entry
   pair_shares_.resize(entries);
   if (has_history_) new_history_.assign(entries, {});
 }
@@ -420,10 +420,11 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         }
         if constexpr (!Law::has_history) {
           if (floor_in_update) {
-            const auto& plane = planes_[static_cast<std::size_t>(update_plane)];
+            const auto up = static_cast<std::size_t>(update_plane);
+            const auto floor = boundary::dense_wall_contact(
+                laws.wall[static_cast<std::size_t>(planes_[up].material)], planes_[up], slot.planes_at[up], dt);
             integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved,
-                                  boundary::dense_wall_contact(laws.wall[static_cast<std::size_t>(plane.material)],
-                                                               plane, slot.planes_at[static_cast<std::size_t>(update_plane)], dt));
+                                  floor);
           }
         }
         if (!floor_in_update) {
@@ -445,7 +446,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
 #pragma omp barrier
 #pragma omp single
         rebuild_end();
-        // Each thread's pair pass reads the mirrors of its own rows only.
+        // A thread's pair pass reads the mirror links of its own rows only.
         list_.link_mirrors(first, last);
         lap(local.neighbor);
       }
