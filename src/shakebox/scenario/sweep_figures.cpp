@@ -276,7 +276,7 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
   }
   const double mean = count > 0.0 ? sum / count : 1.0;
   const int panel = 150;
-  const int width = std::max(900, static_cast<int>(cols) * panel + 140), height = static_cast<int>(rows) * (panel + 18) + 120;
+  const int width = std::max(900, static_cast<int>(cols) * panel + 250), height = static_cast<int>(rows) * (panel + 18) + 120;
   gp.script += gp_viridis();
   gp.script += "unset key\nunset xtics\nunset ytics\nunset x2tics\nunset y2tics\nunset colorbox\n";
   gp.script += "set multiplot title " +
@@ -285,7 +285,9 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
                         o.axes[0].label() + " left to right" +
                         (o.axes.size() > 1 ? ", " + o.axes[1].label() + " bottom to top" : std::string())) +
                " font ',11'\n";
-  const double left = 100.0 / width, right = 1.0 - 40.0 / width, bottom = 70.0 / height, top = 1.0 - 50.0 / height;
+  const int colour_bar = 110;  // pixels right of the panels for the shared colour bar
+  const double left = 100.0 / width, right = 1.0 - (40.0 + colour_bar) / width, bottom = 70.0 / height,
+               top = 1.0 - 50.0 / height;
   const double pw = (right - left) / static_cast<double>(cols), ph = (top - bottom) / static_cast<double>(rows);
   for (std::size_t row = 0; row < rows; ++row) {
     for (std::size_t col = 0; col < cols; ++col) {
@@ -321,10 +323,10 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
   int label = 1;
   for (std::size_t col = 0; col < cols; ++col) {
     gp.script += "set label " + std::to_string(label++) + " " + gp_quote(gp_number(xs[col])) + " at screen " +
-                 gp_number(left + pw * (static_cast<double>(col) + 0.5)) + "," + gp_number(bottom - 0.025) + " center\n";
+                 gp_number(left + pw * (static_cast<double>(col) + 0.5)) + "," + gp_number(bottom - 22.0 / height) + " center\n";
   }
   gp.script += "set label " + std::to_string(label++) + " " + gp_quote(o.axes[0].label()) + " at screen 0.5," +
-               gp_number(bottom - 0.055) + " center\n";
+               gp_number(bottom - 50.0 / height) + " center\n";
   if (o.axes.size() > 1) {
     for (std::size_t row = 0; row < rows; ++row) {
       gp.script += "set label " + std::to_string(label++) + " " + gp_quote(gp_number(ys[row])) + " at screen " +
@@ -332,7 +334,13 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
     }
     gp.script += "set label " + std::to_string(label++) + " " + gp_quote(o.axes[1].label()) + " at screen 0.02,0.5 center rotate by 90\n";
   }
-  gp.script += "plot NaN\nunset multiplot\n";
+  // One colour bar for every panel (they share the range); the palette-coloured point
+  // lies outside the plotted range and only makes gnuplot draw the bar.
+  gp.script += "set colorbox user origin screen " + gp_number(right + 25.0 / width) + "," + gp_number(bottom) +
+               " size screen " + gp_number(18.0 / width) + "," + gp_number(top - bottom) + "\n";
+  gp.script += "set cbrange [0:" + gp_number(3.0 * mean) + "]\nset cbtics font ',9'\n";
+  gp.script += "set cblabel " + gp_quote("n(x)/N") + " font ',10'\n";
+  gp.script += "plot '+' using (-1):(-1):(0) with points pt 0 lc palette\nunset multiplot\n";
   gp.draw(o.out_dir / "mosaic.png", width, height);
   r.files.push_back("mosaic.png");
 }
