@@ -377,13 +377,16 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     ThreadSlot& slot = slots_[static_cast<std::size_t>(tid)];
     PhaseClock clock;
     auto lap = [&](double& total) { if (tid == 0) clock.lap(total); };
+    // The step's own barrier (spin_barrier.hpp), set up once per call behind OpenMP's.
+    if (tid == 0) step_barrier_.reset(team);
+#pragma omp barrier
     for (std::int64_t s = 0; s < steps; ++s) {
       // Forces of step s (those of step 0 are already there).
       if (s > 0) {
         pair_phase(laws, first, last, slot, slot.overlaps, true);
         lap(local.pairs);
         // Pairs read the neighbours' positions and velocities, which the pass below moves.
-#pragma omp barrier
+        step_barrier_.wait();
       }
       integrate::KickDrift kd;
       kd.timestep = dt;
@@ -432,20 +435,20 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         }
         lap(local.integration);
       }
-#pragma omp barrier
+      step_barrier_.wait();
       neighbor::DisplacementBounds all;
       for (int t = 0; t < team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
       if (all.diagonal_squared() >= skin2 || plane_candidates_.exhausted(all)) {
-#pragma omp single
-        rebuild_begin();
+        if (tid == 0) rebuild_begin();
+        step_barrier_.wait();
         rebuild_rows(slot, first, last);
-#pragma omp barrier
-#pragma omp single
-        rebuild_size(team);
+        step_barrier_.wait();
+        if (tid == 0) rebuild_size(team);
+        step_barrier_.wait();
         rebuild_place(slot, first, last);
-#pragma omp barrier
-#pragma omp single
-        rebuild_end();
+        step_barrier_.wait();
+        if (tid == 0) rebuild_end();
+        step_barrier_.wait();
         // A thread's pair pass reads the mirror links of its own rows only.
         list_.link_mirrors(first, last);
         lap(local.neighbor);
@@ -457,7 +460,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     wall_phase(laws, slot.planes_at, first, last, slot.overlaps);
     lap(local.walls);
     if (verlet) {
-#pragma omp barrier
+      step_barrier_.wait();
       integrate::kick(p_, 0.5 * dt, 0.5 * dt, settings_.gravity, first, last);
     }
   }

@@ -24,6 +24,7 @@
 #include "shakebox/neighbor/verlet_list.hpp"
 #include "shakebox/sim/phase_timers.hpp"
 #include "shakebox/sim/simulation_state.hpp"
+#include "shakebox/sim/spin_barrier.hpp"
 
 namespace shakebox::sim {
 
@@ -161,6 +162,7 @@ class Simulation {
   neighbor::VerletList old_list_;        // the list before the build (contact history)
   std::vector<contact::TangentialCundallStrack::State> new_history_;
   std::vector<ThreadSlot> slots_;
+  SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
   neighbor::PlaneCandidates plane_candidates_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
