@@ -93,7 +93,7 @@ TEST(DisplacementBounds, RelativeDisplacementsSpanTheBox) {
   EXPECT_EQ(empty.diagonal_squared(), 0.0);
 }
 
-// Threads build the list in blocks (collect_rows, resize, place_rows): any split must give
+// Threads build the list in blocks (collect_rows, arrange, place_rows): any split must give
 // exactly the list built at once, entry for entry, so that force sums keep their order.
 TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   core::Box box;
@@ -116,16 +116,10 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
     blocks.collect_rows(cells, box, x.data(), y.data(), z.data(), r.data(), skin, order, start, bounds[b],
                         bounds[b + 1], rows[b]);
   }
-  std::size_t total = 0;
-  for (const auto& part : rows) total += part.entries();
-  blocks.resize(n, total);
-  std::size_t base = 0, upper_base = 0;
-  for (std::size_t b = 0; b < 4; ++b) {
-    blocks.place_rows(rows[b], bounds[b], base, upper_base);
-    base += rows[b].entries();
-    upper_base += rows[b].upper;
-  }
-  for (std::size_t b = 0; b < 4; ++b) blocks.link_mirrors(bounds[b], bounds[b + 1]);
+  std::vector<neighbor::VerletRows*> parts;
+  for (auto& part : rows) parts.push_back(&part);
+  blocks.arrange(parts, n);
+  for (std::size_t b = 0; b < 4; ++b) blocks.place_rows(rows[b], bounds[b]);
   ASSERT_GT(whole.entries(), n);
   EXPECT_EQ(blocks.offsets(), whole.offsets());
   EXPECT_EQ(blocks.neighbors(), whole.neighbors());

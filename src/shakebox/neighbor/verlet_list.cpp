@@ -30,8 +30,8 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
                                  const std::vector<std::size_t>& start, std::size_t first,
                                  std::size_t last, VerletRows& out) const {
   out.row_end.resize(last - first);
+  out.partner_count.assign(cell_of_particle_.size(), 0);
   std::size_t count_in_block = 0;  // out.neighbors is grown ahead and only its head used
-  std::size_t upper = 0;
   // Minimum images only along periodic axes: the corrections along closed ones were a
   // third of the candidate loop's arithmetic.
   const double lx = box.length[0], ly = box.length[1], lz = box.length[2];
@@ -55,24 +55,24 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
       const std::uint32_t c = adjacent[a];
       for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
         const std::size_t j = order[k];
-        if (j == i) continue;
+        // Upper entries only: each pair is tested once, from its lower index. Candidates
+        // come cell by cell, and a cell's particles mostly lie on one side of i.
+        if (j <= i) continue;
         double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
         if constexpr (kPeriodicX) dx -= lx * std::nearbyint(dx * inv_lx);
         if constexpr (kPeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);
         if constexpr (kPeriodicZ) dz -= lz * std::nearbyint(dz * inv_lz);
-        // (R_i + R_j) + skin, in this order, is the same for (j, i): the list is symmetric.
         const double range = ri + radius[j] + skin;
         // Branch-free append: about half the candidates are in range, a branch on it
         // would be mispredicted as often.
         out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);
         const std::size_t in_range = dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
         count_in_block += in_range;
-        upper += in_range & (j > i ? 1 : 0);
+        out.partner_count[j] += static_cast<std::uint32_t>(in_range);
       }
     }
     out.row_end[i - first] = count_in_block;
   }
-  out.upper = upper;
 }
 
 void VerletList::resize(std::size_t n, std::size_t entries) {
@@ -89,29 +89,61 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
   upper_position_.resize(entries);
 }
 
-void VerletList::place_rows(const VerletRows& rows, std::size_t first, std::size_t base,
-                            std::size_t upper_base) noexcept {
-  const std::size_t used = rows.entries();
-  std::copy(rows.neighbors.begin(), rows.neighbors.begin() + static_cast<std::ptrdiff_t>(used),
-            neighbors_.begin() + static_cast<std::ptrdiff_t>(base));
-  // Only the block's own slots are written (its rows' beginnings, not the end of its last
-  // row, which is where the next block begins), so blocks can be placed at the same time.
-  std::size_t e = base, u = upper_base, l = base - upper_base;
-  for (std::size_t k = 0; k < rows.row_end.size(); ++k) {
-    const auto i = static_cast<std::uint32_t>(first + k);
-    offsets_[i] = e;
-    upper_offsets_[i] = u;
-    const std::size_t end = base + rows.row_end[k];
-    for (; e < end; ++e) {
+void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) {
+  // Row lengths: the upper entries each block collected for its rows, and the lower
+  // entries every block's upper entries make in the partners' rows.
+  std::vector<std::size_t> upper(n, 0), lower(n, 0);
+  std::size_t i = 0;
+  for (const VerletRows* b : blocks) {
+    for (std::size_t k = 0; k < b->row_end.size(); ++k, ++i) {
+      upper[i] = b->row_end[k] - (k == 0 ? 0 : b->row_end[k - 1]);
+    }
+    for (std::size_t j = 0; j < n; ++j) lower[j] += b->partner_count[j];
+  }
+  std::size_t entries = 0;
+  for (std::size_t r = 0; r < n; ++r) entries += upper[r] + lower[r];
+  resize(n, entries);
+  std::size_t e = 0, u = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    offsets_[r] = e;
+    upper_offsets_[r] = u;
+    e += upper[r] + lower[r];
+    u += upper[r];
+  }
+  // Within row j's lower part, the blocks' entries in block order: ascending partners.
+  std::vector<std::size_t> next(n);
+  for (std::size_t r = 0; r < n; ++r) next[r] = offsets_[r] + upper[r];
+  for (VerletRows* b : blocks) {
+    b->lower_next.assign(next.begin(), next.end());
+    for (std::size_t j = 0; j < n; ++j) next[j] += b->partner_count[j];
+  }
+}
+
+void VerletList::place_rows(VerletRows& rows, std::size_t first) noexcept {
+  std::size_t k = 0;
+  for (std::size_t r = 0; r < rows.row_end.size(); ++r) {
+    const auto i = static_cast<std::uint32_t>(first + r);
+    std::size_t e = offsets_[i], u = upper_offsets_[i];
+    for (; k < rows.row_end[r]; ++k, ++e, ++u) {
+      const std::uint32_t j = rows.neighbors[k];
+      neighbors_[e] = j;
       owners_[e] = i;
-      const std::uint32_t j = neighbors_[e];
-      ListHalf& half = j > i ? upper_ : lower_;
-      std::size_t& next = j > i ? u : l;
-      if (j > i) upper_position_[e] = static_cast<std::uint32_t>(u);
-      half.entry[next] = static_cast<std::uint32_t>(e);
-      half.owner[next] = i;
-      half.neighbor[next] = j;
-      ++next;
+      // The mirror, (j, i), in j's lower part; its position among the lower entries is
+      // its offset there, counted from the end of j's upper entries.
+      const std::size_t f = rows.lower_next[j]++;
+      neighbors_[f] = i;
+      owners_[f] = j;
+      mirror_[e] = static_cast<std::uint32_t>(f);
+      mirror_[f] = static_cast<std::uint32_t>(e);
+      const std::size_t l = f - upper_offsets_[j + 1];
+      upper_.entry[u] = static_cast<std::uint32_t>(e);
+      upper_.owner[u] = i;
+      upper_.neighbor[u] = j;
+      upper_.other[u] = static_cast<std::uint32_t>(f);
+      lower_.entry[l] = static_cast<std::uint32_t>(f);
+      lower_.owner[l] = j;
+      lower_.neighbor[l] = i;
+      lower_.other[l] = static_cast<std::uint32_t>(u);
     }
   }
 }
@@ -136,14 +168,24 @@ void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
 
 void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
   const std::size_t n = offsets.size() - 1;
-  VerletRows rows;
-  rows.neighbors = std::move(neighbors);
-  rows.row_end.assign(offsets.begin() + 1, offsets.end());
+  resize(n, neighbors.size());
+  offsets_ = std::move(offsets);
+  neighbors_ = std::move(neighbors);
+  std::size_t u = 0, l = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t e = offsets[i]; e < offsets[i + 1]; ++e) rows.upper += rows.neighbors[e] > i ? 1 : 0;
+    upper_offsets_[i] = u;
+    for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
+      const std::uint32_t j = neighbors_[e];
+      owners_[e] = static_cast<std::uint32_t>(i);
+      ListHalf& half = j > i ? upper_ : lower_;
+      std::size_t& next = j > i ? u : l;
+      if (j > i) upper_position_[e] = static_cast<std::uint32_t>(u);
+      half.entry[next] = static_cast<std::uint32_t>(e);
+      half.owner[next] = static_cast<std::uint32_t>(i);
+      half.neighbor[next] = j;
+      ++next;
+    }
   }
-  resize(n, rows.entries());
-  place_rows(rows, 0, 0, 0);
   link_mirrors(0, n);
 }
 
@@ -153,9 +195,8 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
   index_cells(order, start, n);
   VerletRows rows;
   collect_rows(cells, box, x, y, z, radius, skin, order, start, 0, n, rows);
-  resize(n, rows.entries());
-  place_rows(rows, 0, 0, 0);
-  link_mirrors(0, n);
+  arrange({&rows}, n);
+  place_rows(rows, 0);
 }
 
 }  // namespace shakebox::neighbor

@@ -13,11 +13,13 @@
 
 namespace shakebox::neighbor {
 
-// The rows of a block of particles, collected by one thread while others collect theirs.
+// The upper entries of a block's rows (partners of higher index), collected by one
+// thread while others collect theirs; the lower entries follow from them.
 struct VerletRows {
   std::vector<std::uint32_t> neighbors;  // the first entries() are the rows, the rest scratch
   std::vector<std::size_t> row_end;      // cumulative entry count after each particle of the block
-  std::size_t upper = 0;                 // entries whose neighbour has the higher index
+  std::vector<std::uint32_t> partner_count;  // per particle j: this block's entries with partner j
+  std::vector<std::size_t> lower_next;       // per particle j: where this block's next (j, i) goes
   [[nodiscard]] std::size_t entries() const noexcept { return row_end.empty() ? 0 : row_end.back(); }
 };
 
@@ -47,21 +49,20 @@ class VerletList {
 
   // build() in parts, so that threads share it and the list is the same for any split:
   // index_cells once; collect_rows for blocks [first, last) covering 0..n, in parallel;
-  // resize once for the total; place_rows each block at its base entry, in parallel.
+  // arrange once, with every block's rows in block order; place_rows each block, in
+  // parallel. Row i holds its upper entries in the order the link cells give them, then
+  // its lower entries by ascending partner: each pair is tested once, from its upper
+  // entry, and its lower entry written as the upper one is placed.
   void index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
                    std::size_t n);
   void collect_rows(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
                     const double* z, const double* radius, double skin,
                     const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
                     std::size_t first, std::size_t last, VerletRows& out) const;
-  void resize(std::size_t n, std::size_t entries);
-  // Writes entries base... and the beginnings of rows first...; a row's end, the next
-  // row's beginning, may belong to another block: read it only once all are placed.
-  // upper_base: the block's first slot among the upper entries (the sum of the earlier
-  // blocks' rows.upper).
-  void place_rows(const VerletRows& rows, std::size_t first, std::size_t base, std::size_t upper_base) noexcept;
-  // Once every block is placed: each entry's mirror for rows [first, last), in parallel.
-  void link_mirrors(std::size_t first, std::size_t last) noexcept;
+  void arrange(const std::vector<VerletRows*>& blocks, std::size_t n);
+  // Writes the block's upper entries and, in other rows too, their mirrors: slots no
+  // other block writes.
+  void place_rows(VerletRows& rows, std::size_t first) noexcept;
 
   [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
   [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
@@ -88,6 +89,9 @@ class VerletList {
   void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors);
 
  private:
+  void resize(std::size_t n, std::size_t entries);
+  // Each entry's mirror for rows [first, last), found by search (lists taken as saved).
+  void link_mirrors(std::size_t first, std::size_t last) noexcept;
   template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
   void collect_rows_in(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
                        const double* z, const double* radius, double skin,
@@ -100,7 +104,7 @@ class VerletList {
   std::vector<std::size_t> upper_offsets_{0};
   ListHalf upper_, lower_;
   std::vector<std::uint32_t> mirror_;
-  std::vector<std::uint32_t> upper_position_;  // of each upper entry, among the upper ones
+  std::vector<std::uint32_t> upper_position_;  // of each upper entry, among the upper ones (assign)
   std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
 };
 

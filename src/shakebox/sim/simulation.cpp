@@ -194,8 +194,8 @@ void Simulation::rebuild_list() {
   rebuild_rows(slots_[0], 0, n);
   rebuild_size(1);
   rebuild_place(slots_[0], 0, n);
+  rebuild_carry(0, n);
   rebuild_end();
-  list_.link_mirrors(0, n);
 }
 
 void Simulation::rebuild_begin() {
@@ -236,44 +236,36 @@ void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t l
 }
 
 void Simulation::rebuild_size(int team) {
-  std::size_t entries = 0, upper = 0;
-  for (int t = 0; t < team; ++t) {
-    ThreadSlot& slot = slots_[static_cast<std::size_t>(t)];
-    slot.row_base = entries;
-    slot.upper_base = upper;
-    entries += slot.rows.entries();
-    upper += slot.rows.upper;
-  }
-  list_.resize(p_.size(), entries);
+  std::vector<neighbor::VerletRows*> blocks;
+  for (int t = 0; t < team; ++t) blocks.push_back(&slots_[static_cast<std::size_t>(t)].rows);
+  list_.arrange(blocks, p_.size());
+  const std::size_t entries = list_.entries();
   pair_flags_.resize(entries / 2);  // one per upper entry
   pair_shares_.resize(entries);
   if (has_history_) new_history_.assign(entries, {});
 }
 
-void Simulation::rebuild_place(const ThreadSlot& slot, std::size_t first, std::size_t last) {
-  list_.place_rows(slot.rows, first, slot.row_base, slot.upper_base);
-  if (has_history_) {
-    // Carry each contact's spring over to the new list, matching partners by old index.
-    const std::size_t old_rows = old_list_.offsets().size();
-    // Row bounds from the block's own rows: the list's end of the block's last row is
-    // another thread's to write.
-    for (std::size_t i = first; i < last; ++i) {
-      const std::size_t oi = sorted_ ? sort_order_[i] : i;
-      if (oi + 1 >= old_rows) continue;
-      const std::size_t k = i - first;
-      const std::size_t row_begin = slot.row_base + (k == 0 ? 0 : slot.rows.row_end[k - 1]);
-      const std::size_t row_end = slot.row_base + slot.rows.row_end[k];
-      for (std::size_t e = row_begin; e < row_end; ++e) {
-        const std::size_t oj = sorted_ ? sort_order_[list_.neighbor(e)] : list_.neighbor(e);
-        for (std::size_t f = old_list_.begin(oi); f < old_list_.end(oi); ++f) {
-          if (old_list_.neighbor(f) == oj) { new_history_[e] = pair_history_[f]; break; }
-        }
-      }
-    }
-  }
+void Simulation::rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last) {
+  list_.place_rows(slot.rows, first);
   std::copy(p_.x.begin() + first, p_.x.begin() + last, x_ref_.begin() + first);
   std::copy(p_.y.begin() + first, p_.y.begin() + last, y_ref_.begin() + first);
   std::copy(p_.z.begin() + first, p_.z.begin() + last, z_ref_.begin() + first);
+}
+
+void Simulation::rebuild_carry(std::size_t first, std::size_t last) {
+  if (!has_history_) return;
+  // Carry each contact's spring over to the new list, matching partners by old index.
+  const std::size_t old_rows = old_list_.offsets().size();
+  for (std::size_t i = first; i < last; ++i) {
+    const std::size_t oi = sorted_ ? sort_order_[i] : i;
+    if (oi + 1 >= old_rows) continue;
+    for (std::size_t e = list_.begin(i); e < list_.end(i); ++e) {
+      const std::size_t oj = sorted_ ? sort_order_[list_.neighbor(e)] : list_.neighbor(e);
+      for (std::size_t f = old_list_.begin(oi); f < old_list_.end(oi); ++f) {
+        if (old_list_.neighbor(f) == oj) { new_history_[e] = pair_history_[f]; break; }
+      }
+    }
+  }
 }
 
 void Simulation::rebuild_end() {
@@ -447,10 +439,13 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         step_barrier_.wait();
         rebuild_place(slot, first, last);
         step_barrier_.wait();
+        if (has_history_) {
+          // A row's lower entries were placed by the blocks of their partners.
+          rebuild_carry(first, last);
+          step_barrier_.wait();
+        }
         if (tid == 0) rebuild_end();
         step_barrier_.wait();
-        // A thread's pair pass reads the mirror links of its own rows only.
-        list_.link_mirrors(first, last);
         lap(local.neighbor);
       }
     }

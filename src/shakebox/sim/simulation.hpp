@@ -113,8 +113,6 @@ class Simulation {
     std::vector<std::uint32_t> touching;  // pair kernel scratch (laws with history)
     contact::PairScratch pairs;           // pair kernel scratch (laws without)
     neighbor::VerletRows rows;            // this block's rows of a list build
-    std::size_t row_base = 0;             // where they go in the list
-    std::size_t upper_base = 0;           // where their upper entries go
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
   };
 
@@ -127,13 +125,15 @@ class Simulation {
   // The planes at time t and their candidates among particles [first, last).
   void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
   void track_planes();
-  // The list build in the parts of VerletList's: begin and size on one thread, rows and
-  // place on every thread for its block, end on one thread once all have placed.
+  // The list build in the parts of VerletList's: begin and size on one thread, rows,
+  // place and carry on every thread for its block, end on one thread once all are done.
   void rebuild_list();
   void rebuild_begin();
   void rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last);
   void rebuild_size(int team);
-  void rebuild_place(const ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last);
+  // Contact springs carried over to the new list, for rows [first, last), once all placed.
+  void rebuild_carry(std::size_t first, std::size_t last);
   void rebuild_end();
   void select_laws(const ContactSetup& contacts);
   Health check_health();
