@@ -1,0 +1,85 @@
+// The floor evaluated inside the update pass (a local force) moves the spheres exactly as
+// the floor's own loop followed by the plain update: same arithmetic, same order.
+#include "shakebox/integrate/kick_drift.hpp"
+
+#include <gtest/gtest.h>
+
+#include "shakebox/boundary/wall_kernel.hpp"
+#include "shakebox/contact/law_choice.hpp"
+#include "shakebox/core/rng.hpp"
+
+using namespace shakebox;
+
+namespace {
+
+using Law = contact::ContactLaw<contact::NormalHertzViscoelastic, contact::TangentialHaffWerner,
+                                contact::RollingBrilliantovPoschel>;
+
+// Spheres on and just above a floor, sliding, spinning and falling.
+core::Particles spheres_on_floor(std::size_t n, std::uint64_t seed) {
+  core::Rng rng(seed);
+  core::Particles p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = rng.uniform(2.5e-4, 5e-4);
+    p.add_sphere(rng.uniform(0.0, 0.4), rng.uniform(r, 0.02 - r), r * rng.uniform(0.97, 1.05), r, 2500.0);
+    p.vx[i] = rng.uniform(-0.3, 0.3);
+    p.vz[i] = rng.uniform(-0.05, 0.05);
+    p.wx[i] = rng.uniform(-200.0, 200.0);
+    p.wy[i] = rng.uniform(-200.0, 200.0);
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
+  const std::size_t n = 777;  // not a multiple of the vector width
+  core::Particles fused = spheres_on_floor(n, 9);
+  core::Particles separate = fused;
+  core::Box box;
+  boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0), 0,
+                        true};
+  contact::ContactParameters c;
+  c.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
+  c.dissipation = 8.5e-6;
+  c.friction = 0.7;
+  c.tangential_damping = 0.007;
+  c.rolling_friction = 8.5e-6;
+  const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, c);
+  const double dt = 8e-6, t = 0.1;
+  const boundary::PlaneAt at = boundary::plane_at(floor, t);
+  integrate::KickDrift kd;
+  kd.timestep = dt;
+  kd.gravity = {0.0, 0.0, -10.0};
+  kd.kick_translation = 1.0;
+  kd.kick_rotation = 1.0;
+  kd.clear_forces = true;
+  std::vector<double> x_ref = fused.x, y_ref = fused.y, z_ref = fused.z;
+
+  contact::OverlapStats stats;
+  const contact::KinematicsView k{separate.x.data(),  separate.y.data(),  separate.z.data(),
+                                  separate.vx.data(), separate.vy.data(), separate.vz.data(),
+                                  separate.wx.data(), separate.wy.data(), separate.wz.data(),
+                                  separate.radius.data(), separate.material.data()};
+  const contact::ForceView out{separate.fx.data(), separate.fy.data(), separate.fz.data(),
+                               separate.tx.data(), separate.ty.data(), separate.tz.data()};
+  boundary::wall_forces(&law, 1, 1, &floor, &at, 1, k, static_cast<Law::State*>(nullptr), n, dt, 0, n, out, stats);
+  neighbor::DisplacementBounds moved_separate, moved_fused;
+  integrate::kick_drift(separate, kd, 0, n, box, x_ref.data(), y_ref.data(), z_ref.data(), moved_separate);
+  integrate::kick_drift(fused, kd, 0, n, box, x_ref.data(), y_ref.data(), z_ref.data(), moved_fused,
+                        boundary::dense_wall_contact(law, floor, at, dt));
+
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < n; ++i) touching += fused.z[i] < fused.radius[i] ? 1 : 0;
+  ASSERT_GT(touching, n / 4);
+  EXPECT_EQ(fused.x, separate.x);
+  EXPECT_EQ(fused.z, separate.z);
+  EXPECT_EQ(fused.vx, separate.vx);
+  EXPECT_EQ(fused.vz, separate.vz);
+  EXPECT_EQ(fused.wx, separate.wx);
+  EXPECT_EQ(fused.wy, separate.wy);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(moved_fused.lo[a], moved_separate.lo[a]);
+    EXPECT_EQ(moved_fused.hi[a], moved_separate.hi[a]);
+  }
+}
