@@ -61,9 +61,11 @@ inline void clear_forces(const ForceView& out, std::size_t first, std::size_t la
   }
 }
 
-// The contact of spheres i and j seen from i (minimum image).
-inline ContactGeometry pair_geometry_of(const KinematicsView& k, const core::Box& box, std::size_t i,
-                                        std::size_t j, double timestep) noexcept {
+// The contact of spheres i and j seen from i (minimum image). Forced inline: GCC kept
+// it as a call in both kernels (2 % of a step with stripes).
+[[gnu::always_inline]] inline ContactGeometry pair_geometry_of(const KinematicsView& k, const core::Box& box,
+                                                              std::size_t i, std::size_t j,
+                                                              double timestep) noexcept {
   const Vec3 d{box.minimum_image(k.x[i] - k.x[j], 0), box.minimum_image(k.y[i] - k.y[j], 1),
                box.minimum_image(k.z[i] - k.z[j], 2)};
   const double distance = std::sqrt(dot(d, d));
