@@ -55,8 +55,12 @@ const bool registered = shakebox::app::register_command([](CLI::App& root) {
     std::printf("%.4g particle-steps/s (%.3g ns per particle-step); CPU time %.3f s, %.3g ns per particle-step\n",
                 r.particle_steps_per_second, 1e9 / r.particle_steps_per_second, r.cpu_seconds,
                 1e9 * r.cpu_seconds / static_cast<double>(r.particles * r.steps));
-    std::printf("  integration    %5.1f %%\n  neighbour      %5.1f %%  (%lld list builds, %.2f entries/particle)\n"
-                "  pair contacts  %5.1f %%\n  wall contacts  %5.1f %%\n  other          %5.1f %%\n",
+    // The floor's contact is evaluated inside the update pass (integrate/update_pass.hpp),
+    // so its time is the integration's; the walls' share is the side walls'.
+    std::printf("  integration    %5.1f %%  (kick, drift and the floor's contact)\n"
+                "  neighbour      %5.1f %%  (%lld list builds, %.2f entries/particle)\n"
+                "  pair contacts  %5.1f %%\n  wall contacts  %5.1f %%  (side walls; the floor's overlap record)\n"
+                "  other          %5.1f %%\n",
                 100 * r.phases.integration / total, 100 * r.phases.neighbor / total,
                 static_cast<long long>(r.list_builds), r.list_entries_per_particle, 100 * r.phases.pairs / total,
                 100 * r.phases.walls / total, 100 * r.phases.output / total);

@@ -7,10 +7,10 @@
 namespace shakebox::sim {
 
 struct PhaseTimers {
-  double integration = 0.0;  // kick and drift [s]
+  double integration = 0.0;  // kick and drift, with a dense floor's contact (update_pass.hpp) [s]
   double neighbor = 0.0;     // list builds and spatial sorts [s]
   double pairs = 0.0;        // gravity and pair contacts [s]
-  double walls = 0.0;        // particle-wall contacts [s]
+  double walls = 0.0;        // other particle-wall contacts [s]
   double output = 0.0;       // snapshots, checks, progress, outside the step [s]
 
   [[nodiscard]] double total() const noexcept { return integration + neighbor + pairs + walls + output; }
