@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "shakebox/core/rng.hpp"
@@ -136,8 +137,9 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   for (std::size_t i = 0; i <= n; ++i) ASSERT_EQ(blocks.upper_begin(i), whole.upper_begin(i)) << i;
 }
 
-// Each pair is listed twice; its upper entry (neighbour above the owner) and lower entry
-// are each other's mirrors, and the upper and lower arrays hold them in row order.
+// Each pair is listed twice; its upper entry (from the sphere first in cell order) and its
+// lower entry are each other's mirrors, and the upper and lower arrays hold them in row
+// order.
 TEST(VerletList, UpperAndLowerEntriesAreMirrors) {
   core::Box box;
   box.length = {0.02, 0.008, 0.004};
@@ -158,11 +160,19 @@ TEST(VerletList, UpperAndLowerEntriesAreMirrors) {
     ASSERT_EQ(list.neighbor(mirror[e]), list.owner(e)) << e;
     ASSERT_EQ(mirror[mirror[e]], e) << e;
   }
+  // A pair's upper entry is in the row of the sphere that comes first in the order of
+  // the cells, then of the indices; a row holds its upper entries first.
+  auto first_of_pair = [&](std::size_t i, std::size_t j) {
+    const std::size_t ci = cells.cell_of(x[i], y[i], z[i]), cj = cells.cell_of(x[j], y[j], z[j]);
+    return ci != cj ? ci < cj : i < j;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<std::uint32_t> upper, lower;
     for (std::size_t e = list.begin(i); e < list.end(i); ++e) {
-      (list.neighbor(e) > i ? upper : lower).push_back(static_cast<std::uint32_t>(e));
+      (first_of_pair(i, list.neighbor(e)) ? upper : lower).push_back(static_cast<std::uint32_t>(e));
     }
+    ASSERT_TRUE(std::is_sorted(upper.begin(), upper.end()) && std::is_sorted(lower.begin(), lower.end()));
+    if (!upper.empty() && !lower.empty()) ASSERT_LT(upper.back(), lower.front()) << i;
     const auto& u = list.upper().entry;
     const auto& l = list.lower().entry;
     ASSERT_EQ(std::vector<std::uint32_t>(u.begin() + static_cast<std::ptrdiff_t>(list.upper_begin(i)),

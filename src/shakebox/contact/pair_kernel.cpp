@@ -73,8 +73,8 @@ std::size_t touching_upper(const double* __restrict x, const double* __restrict 
 std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t first,
-                           std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
-                           std::uint32_t* __restrict touching) noexcept {
+                           std::size_t last, std::size_t l0, std::size_t l1,
+                           const std::uint8_t* __restrict flags, std::uint32_t* __restrict touching) noexcept {
   const Inverse b(box);
   const std::uint32_t* __restrict owner = list.lower().owner.data();
   const std::uint32_t* __restrict neighbor = list.lower().neighbor.data();
@@ -83,10 +83,11 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
     std::size_t count = 0;
     for (std::size_t l = l0; l < l1; ++l) {
       const std::uint32_t j = neighbor[l];
-      // The upper entry of a partner in the block was just tested; one before the block
-      // is another thread's, and tested here the same way, as the pair (j, i).
-      const bool t = j >= first ? flags[upper[l]] != 0
-                                : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[l], b.len, b.inv);
+      // The upper entry of a partner in the block was just tested; one outside it is
+      // another thread's, and tested here the same way, as the pair (j, i).
+      const bool t = j >= first && j < last
+                         ? flags[upper[l]] != 0
+                         : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[l], b.len, b.inv);
       touching[count] = static_cast<std::uint32_t>(l);
       count += t ? 1 : 0;
     }

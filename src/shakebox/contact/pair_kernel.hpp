@@ -42,13 +42,13 @@ std::size_t touching_upper(const double* __restrict x, const double* __restrict 
                            std::size_t u1, std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept;
 
-// Positions l0 .. l1 of the lower entries (rows from `first` on) in contact: from the
-// flags for partners from `first` on (touching_upper ran on their rows), else tested.
+// Positions l0 .. l1 of the lower entries of rows [first, last) in contact: from the
+// flags for partners in [first, last) (touching_upper ran on their rows), else tested.
 std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t first,
-                           std::size_t l0, std::size_t l1, const std::uint8_t* __restrict flags,
-                           std::uint32_t* __restrict touching) noexcept;
+                           std::size_t last, std::size_t l0, std::size_t l1,
+                           const std::uint8_t* __restrict flags, std::uint32_t* __restrict touching) noexcept;
 
 inline void clear_forces(const ForceView& out, std::size_t first, std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
@@ -137,27 +137,28 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
   const std::size_t nu =
       touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
   const std::size_t nl =
-      touching_lower(k.x, k.y, k.z, k.radius, list, box, first, l0, l1, flags, scratch.lower_touching.data());
+      touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, scratch.lower_touching.data());
   // The pairs to evaluate, each from its upper entry, with where its two shares go:
   // the block's touching upper entries (j's share to the mirror, if j is in the block),
-  // and for each touching lower entry whose partner is before the block, that partner's
-  // upper entry (in another thread's rows; only the lower sphere's share is kept here).
+  // and for each touching lower entry whose partner is outside the block, that partner's
+  // upper entry (in another thread's rows; only this block's sphere's share is kept).
   const neighbor::ListHalf& upper = list.upper();
   const neighbor::ListHalf& lower = list.lower();
   scratch.evaluated.clear();
   for (std::size_t c = 0; c < nu; ++c) {
     const std::uint32_t u = scratch.upper_touching[c];
-    const std::uint32_t share_j = upper.neighbor[u] < last ? upper.other[u] : PairScratch::kNone;
+    const std::uint32_t j = upper.neighbor[u];
+    const std::uint32_t share_j = j >= first && j < last ? upper.other[u] : PairScratch::kNone;
     scratch.evaluated.push_back({u, upper.entry[u], share_j});
   }
   for (std::size_t c = 0; c < nl; ++c) {
     const std::uint32_t l = scratch.lower_touching[c];
-    if (lower.neighbor[l] < first) {
+    if (lower.neighbor[l] < first || lower.neighbor[l] >= last) {
       scratch.evaluated.push_back({lower.other[l], PairScratch::kNone, lower.entry[l]});
     }
   }
   for (const auto& pair : scratch.evaluated) {
-    const std::size_t i = upper.owner[pair.upper];  // i < j
+    const std::size_t i = upper.owner[pair.upper];
     const std::size_t j = upper.neighbor[pair.upper];
     const ContactGeometry g = pair_geometry_of(k, box, i, j, timestep);
     const PairContactForce f =

@@ -71,6 +71,7 @@ class Reader {
     if (raw.size() != sizeof(T)) throw SnapshotError(file_, "field " + name + " has a wrong size");
     std::memcpy(&v, raw.data(), sizeof(T));
   }
+  [[nodiscard]] bool has(const std::string& name) const { return fields_.count(name) != 0; }
   [[nodiscard]] const std::string& field(const std::string& name) const {
     auto it = fields_.find(name);
     if (it == fields_.end()) throw SnapshotError(file_, "checkpoint lacks " + name + " (truncated?)");
@@ -101,6 +102,7 @@ void each_state_array(sim::SimulationState& s, F&& f) {
   f("law_vx", s.law_vx); f("law_vy", s.law_vy); f("law_vz", s.law_vz);
   f("x_ref", s.x_ref); f("y_ref", s.y_ref); f("z_ref", s.z_ref);
   f("list_offsets", s.list_offsets); f("list_neighbors", s.list_neighbors);
+  f("list_upper_offsets", s.list_upper_offsets);
   f("pair_history", s.pair_history); f("wall_history", s.wall_history);
 }
 
@@ -141,7 +143,12 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   const Reader r(file, std::move(bytes));
   (void)r.field("end");  // written last: its absence means the file was cut short
   Checkpoint c;
-  each_state_array(c.state, [&](const char* name, auto& v) { r.get(name, v); });
+  each_state_array(c.state, [&](const char* name, auto& v) {
+    // Checkpoints written before the list kept its halves lack their split: the list
+    // then takes the partner of higher index as a pair's upper entry.
+    if (std::string(name) == "list_upper_offsets" && !r.has(name)) return;
+    r.get(name, v);
+  });
   each_state_value(c.state, [&](const char* name, auto& v) { r.get_value(name, v); });
   c.resolved_config = r.field("resolved_config");
   std::vector<double> vtk_times;

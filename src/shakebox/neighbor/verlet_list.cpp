@@ -8,8 +8,12 @@ namespace shakebox::neighbor {
 void VerletList::index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
                              std::size_t n) {
   cell_of_particle_.resize(n);
+  slot_of_particle_.resize(n);
   for (std::size_t c = 0; c + 1 < start.size(); ++c) {
-    for (std::size_t k = start[c]; k < start[c + 1]; ++k) cell_of_particle_[order[k]] = c;
+    for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+      cell_of_particle_[order[k]] = c;
+      slot_of_particle_[order[k]] = k;
+    }
   }
 }
 
@@ -37,39 +41,43 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
   const double lx = box.length[0], ly = box.length[1], lz = box.length[2];
   const double inv_lx = 1.0 / lx, inv_ly = 1.0 / ly, inv_lz = 1.0 / lz;
   // Particles are visited in index order so the list, and every force sum, is the same
-  // whatever the binning history.
-  std::uint32_t adjacent[27];
+  // whatever the binning history. Each pair is tested once, from the particle that
+  // comes first in the order of the cells and, within a cell, of the indices (a half
+  // stencil): from i, the rest of its own cell and the adjacent cells of higher index.
+  std::uint32_t adjacent[27], forward[27];
   std::size_t count = 0;
   std::size_t last_cell = static_cast<std::size_t>(-1);
   for (std::size_t i = first; i < last; ++i) {
     // Particles sorted by cell come in runs of the same cell: reuse its neighbourhood.
     if (cell_of_particle_[i] != last_cell) {
       last_cell = cell_of_particle_[i];
-      count = cells.adjacent(last_cell, adjacent);
+      const std::size_t all = cells.adjacent(last_cell, adjacent);
+      count = 0;
+      for (std::size_t a = 0; a < all; ++a) {
+        if (adjacent[a] > last_cell) forward[count++] = adjacent[a];
+      }
     }
-    std::size_t candidates = 0;
-    for (std::size_t a = 0; a < count; ++a) candidates += start[adjacent[a] + 1] - start[adjacent[a]];
+    const std::size_t own_begin = slot_of_particle_[i] + 1, own_end = start[last_cell + 1];
+    std::size_t candidates = own_end - own_begin;
+    for (std::size_t a = 0; a < count; ++a) candidates += start[forward[a] + 1] - start[forward[a]];
     if (out.neighbors.size() < count_in_block + candidates) out.neighbors.resize(2 * (count_in_block + candidates));
     const double xi = x[i], yi = y[i], zi = z[i], ri = radius[i];
+    auto test = [&](std::size_t k) {
+      const std::size_t j = order[k];
+      double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      if constexpr (kPeriodicX) dx -= lx * std::nearbyint(dx * inv_lx);
+      if constexpr (kPeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);
+      if constexpr (kPeriodicZ) dz -= lz * std::nearbyint(dz * inv_lz);
+      const double range = ri + radius[j] + skin;
+      // Branch-free append: a branch on the distance would be mispredicted often.
+      out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);
+      const std::size_t in_range = dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
+      count_in_block += in_range;
+      out.partner_count[j] += static_cast<std::uint32_t>(in_range);
+    };
+    for (std::size_t k = own_begin; k < own_end; ++k) test(k);
     for (std::size_t a = 0; a < count; ++a) {
-      const std::uint32_t c = adjacent[a];
-      for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
-        const std::size_t j = order[k];
-        // Upper entries only: each pair is tested once, from its lower index. Candidates
-        // come cell by cell, and a cell's particles mostly lie on one side of i.
-        if (j <= i) continue;
-        double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-        if constexpr (kPeriodicX) dx -= lx * std::nearbyint(dx * inv_lx);
-        if constexpr (kPeriodicY) dy -= ly * std::nearbyint(dy * inv_ly);
-        if constexpr (kPeriodicZ) dz -= lz * std::nearbyint(dz * inv_lz);
-        const double range = ri + radius[j] + skin;
-        // Branch-free append: about half the candidates are in range, a branch on it
-        // would be mispredicted as often.
-        out.neighbors[count_in_block] = static_cast<std::uint32_t>(j);
-        const std::size_t in_range = dx * dx + dy * dy + dz * dz < range * range ? 1 : 0;
-        count_in_block += in_range;
-        out.partner_count[j] += static_cast<std::uint32_t>(in_range);
-      }
+      for (std::size_t k = start[forward[a]]; k < start[forward[a] + 1]; ++k) test(k);
     }
     out.row_end[i - first] = count_in_block;
   }
@@ -166,20 +174,24 @@ void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
   }
 }
 
-void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors) {
+void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors,
+                        std::vector<std::size_t> upper_offsets) {
   const std::size_t n = offsets.size() - 1;
   resize(n, neighbors.size());
   offsets_ = std::move(offsets);
   neighbors_ = std::move(neighbors);
+  const bool saved_halves = upper_offsets.size() == n + 1;
   std::size_t u = 0, l = 0;
   for (std::size_t i = 0; i < n; ++i) {
     upper_offsets_[i] = u;
+    const std::size_t uppers = saved_halves ? upper_offsets[i + 1] - upper_offsets[i] : 0;
     for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
       const std::uint32_t j = neighbors_[e];
       owners_[e] = static_cast<std::uint32_t>(i);
-      ListHalf& half = j > i ? upper_ : lower_;
-      std::size_t& next = j > i ? u : l;
-      if (j > i) upper_position_[e] = static_cast<std::uint32_t>(u);
+      const bool upper = saved_halves ? e - offsets_[i] < uppers : j > i;
+      ListHalf& half = upper ? upper_ : lower_;
+      std::size_t& next = upper ? u : l;
+      if (upper) upper_position_[e] = static_cast<std::uint32_t>(u);
       half.entry[next] = static_cast<std::uint32_t>(e);
       half.owner[next] = static_cast<std::uint32_t>(i);
       half.neighbor[next] = j;

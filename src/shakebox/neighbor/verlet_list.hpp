@@ -13,7 +13,7 @@
 
 namespace shakebox::neighbor {
 
-// The upper entries of a block's rows (partners of higher index), collected by one
+// The upper entries of a block's rows (see VerletList::upper_begin), collected by one
 // thread while others collect theirs; the lower entries follow from them.
 struct VerletRows {
   std::vector<std::uint32_t> neighbors;  // the first entries() are the rows, the rest scratch
@@ -75,18 +75,23 @@ class VerletList {
   [[nodiscard]] const std::vector<std::uint32_t>& neighbors() const noexcept { return neighbors_; }
   [[nodiscard]] const std::vector<std::size_t>& offsets() const noexcept { return offsets_; }
 
-  // Each pair appears twice, as (i, j) in row i and (j, i) in row j. The entry whose
-  // neighbour has the higher index is its upper entry, the other its lower entry; the
-  // mirror of an entry is the pair's other one. Upper and lower entries of rows [i, k)
-  // are, in row order, positions upper_begin(i) .. upper_begin(k) of upper() and
+  // Each pair appears twice, as (i, j) in row i and (j, i) in row j. Its upper entry is
+  // the one in the row of the sphere that came first, at the build, in the order of the
+  // link cells and then of the indices (the sphere whose half stencil found the pair);
+  // the other is its lower entry; the mirror of an entry is the pair's other one. Each
+  // row holds its upper entries, then its lower ones. Upper and lower entries of rows
+  // [i, k) are, in row order, positions upper_begin(i) .. upper_begin(k) of upper() and
   // lower_begin(i) .. lower_begin(k) of lower().
   [[nodiscard]] std::size_t upper_begin(std::size_t i) const noexcept { return upper_offsets_[i]; }
   [[nodiscard]] std::size_t lower_begin(std::size_t i) const noexcept { return offsets_[i] - upper_offsets_[i]; }
   [[nodiscard]] const ListHalf& upper() const noexcept { return upper_; }
   [[nodiscard]] const ListHalf& lower() const noexcept { return lower_; }
   [[nodiscard]] const std::uint32_t* mirror_data() const noexcept { return mirror_.data(); }
-  // A list saved earlier (checkpoints), taken as it is.
-  void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors);
+  [[nodiscard]] const std::vector<std::size_t>& upper_offsets() const noexcept { return upper_offsets_; }
+  // A list saved earlier (checkpoints), taken as it is: upper_offsets as saved, or empty
+  // for a list saved without them (its upper entries are then those of higher index).
+  void assign(std::vector<std::size_t> offsets, std::vector<std::uint32_t> neighbors,
+              std::vector<std::size_t> upper_offsets = {});
 
  private:
   void resize(std::size_t n, std::size_t entries);
@@ -105,7 +110,7 @@ class VerletList {
   ListHalf upper_, lower_;
   std::vector<std::uint32_t> mirror_;
   std::vector<std::uint32_t> upper_position_;  // of each upper entry, among the upper ones (assign)
-  std::vector<std::size_t> cell_of_particle_;  // scratch, reused between builds
+  std::vector<std::size_t> cell_of_particle_, slot_of_particle_;  // scratch, reused between builds
 };
 
 // Rebuild criterion. For any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c|; with c

@@ -121,7 +121,7 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   x_ref_ = std::move(st.x_ref);
   y_ref_ = std::move(st.y_ref);
   z_ref_ = std::move(st.z_ref);
-  list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors));
+  list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors), std::move(st.list_upper_offsets));
   pair_flags_.resize(list_.entries() / 2);
   pair_shares_.resize(list_.entries());
   pair_history_ = std::move(st.pair_history);
@@ -153,6 +153,7 @@ SimulationState Simulation::state() const {
   st.y_ref = y_ref_;
   st.z_ref = z_ref_;
   st.list_offsets = list_.offsets();
+  st.list_upper_offsets = list_.upper_offsets();
   st.list_neighbors = list_.neighbors();
   st.pair_history = pair_history_;
   st.wall_history = wall_history_;

@@ -17,6 +17,7 @@ struct SimulationState {
   std::vector<double> law_vx, law_vy, law_vz;
   std::vector<double> x_ref, y_ref, z_ref;
   std::vector<std::size_t> list_offsets;
+  std::vector<std::size_t> list_upper_offsets;  // where each row's upper entries end (VerletList)
   std::vector<std::uint32_t> list_neighbors;
   std::vector<contact::TangentialCundallStrack::State> pair_history, wall_history;
   std::int64_t list_builds = 0;
