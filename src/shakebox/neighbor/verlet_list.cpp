@@ -94,7 +94,6 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
   upper_offsets_[n] = entries / 2;
   upper_.resize(entries / 2);
   lower_.resize(entries / 2);
-  upper_position_.resize(entries);
 }
 
 void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) {
@@ -165,7 +164,7 @@ void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
       mirror_[e] = static_cast<std::uint32_t>(f);
     }
   }
-  // Other rows' upper positions were written when their blocks were placed.
+  // Every row's upper positions are set (assign) before any mirror is linked.
   for (std::size_t u = upper_offsets_[first]; u < upper_offsets_[last]; ++u) {
     upper_.other[u] = mirror_[upper_.entry[u]];
   }
@@ -178,6 +177,7 @@ void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint3
                         std::vector<std::size_t> upper_offsets) {
   const std::size_t n = offsets.size() - 1;
   resize(n, neighbors.size());
+  upper_position_.resize(neighbors.size());
   offsets_ = std::move(offsets);
   neighbors_ = std::move(neighbors);
   const bool saved_halves = upper_offsets.size() == n + 1;

@@ -95,7 +95,7 @@ class VerletList {
 
  private:
   void resize(std::size_t n, std::size_t entries);
-  // Each entry's mirror for rows [first, last), found by search (lists taken as saved).
+  // Each entry's mirror for rows [first, last), found by search (a list taken as saved).
   void link_mirrors(std::size_t first, std::size_t last) noexcept;
   template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
   void collect_rows_in(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
