@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "shakebox/contact/law_choice.hpp"
+#include "../reference_contacts.hpp"
 #include "shakebox/core/rng.hpp"
 #include "shakebox/neighbor/plane_candidates.hpp"
 
@@ -51,12 +52,7 @@ TEST(WallKernel, CandidatesGiveTheForcesOfTheFullLoop) {
   walls[1].normal = {0.0, -1.0, 0.0};
   for (auto& w : walls) w.motion = boundary::Motion::sinusoidal({1.0, 0.0, 0.0}, 0.025, 20.0, 0.0);
 
-  contact::ContactParameters p;
-  p.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
-  p.dissipation = 8.5e-6;
-  p.friction = 0.7;
-  p.tangential_damping = 0.007;
-  p.rolling_friction = 8.5e-6;
+  const contact::ContactParameters p = test::reference_contact_parameters();
   const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, p);
   const double t = 0.37, dt = 8e-6;
 

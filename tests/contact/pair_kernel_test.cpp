@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "shakebox/contact/law_choice.hpp"
+#include "../reference_contacts.hpp"
 #include "shakebox/core/rng.hpp"
 #include "shakebox/neighbor/link_cells.hpp"
 
@@ -65,12 +66,7 @@ struct Forces {
 };
 
 Law reference_law() {
-  contact::ContactParameters c;
-  c.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
-  c.dissipation = 8.5e-6;
-  c.friction = 0.7;
-  c.tangential_damping = 0.007;
-  c.rolling_friction = 8.5e-6;
+  const contact::ContactParameters c = test::reference_contact_parameters();
   return contact::law_from_parameters<Law>(contact::LawSelection{}, c);
 }
 

@@ -6,6 +6,7 @@
 
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/law_choice.hpp"
+#include "../reference_contacts.hpp"
 #include "shakebox/core/rng.hpp"
 
 using namespace shakebox;
@@ -39,12 +40,7 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   core::Box box;
   boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0), 0,
                         true};
-  contact::ContactParameters c;
-  c.elastic_constant = 2.0 * 1e6 / (3.0 * (1.0 - 0.0625));
-  c.dissipation = 8.5e-6;
-  c.friction = 0.7;
-  c.tangential_damping = 0.007;
-  c.rolling_friction = 8.5e-6;
+  const contact::ContactParameters c = test::reference_contact_parameters();
   const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, c);
   const double dt = 8e-6, t = 0.1;
   const boundary::PlaneAt at = boundary::plane_at(floor, t);
