@@ -160,12 +160,7 @@ inline void plane_contact(const Law* laws, std::size_t wall_material_count, cons
   const Law& law = laws[static_cast<std::size_t>(k.material[i]) * wall_material_count +
                         static_cast<std::size_t>(plane.material)];
   const contact::ContactForce c = law.evaluate(g, state);
-  out.fx[i] += c.force.x;
-  out.fy[i] += c.force.y;
-  out.fz[i] += c.force.z;
-  out.tx[i] += c.torque.x;
-  out.ty[i] += c.torque.y;
-  out.tz[i] += c.torque.z;
+  out.add(i, c.force, c.torque);
   stats.include(g.overlap, r);
 }
 

@@ -2,7 +2,10 @@
 // the force laws see, which the thesis' scheme extrapolates (integrate/kick_drift.hpp).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+
+#include "shakebox/core/vec3.hpp"
 
 namespace shakebox::contact {
 
@@ -17,6 +20,15 @@ struct KinematicsView {
 struct ForceView {
   double *fx, *fy, *fz;
   double *tx, *ty, *tz;
+  // Adds a contact's force and torque to particle i's.
+  void add(std::size_t i, const core::Vec3& force, const core::Vec3& torque) const noexcept {
+    fx[i] += force.x;
+    fy[i] += force.y;
+    fz[i] += force.z;
+    tx[i] += torque.x;
+    ty[i] += torque.y;
+    tz[i] += torque.z;
+  }
 };
 
 // Largest overlaps met by a kernel: relative to the smaller radius, and absolute [m].

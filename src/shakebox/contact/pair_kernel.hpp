@@ -108,12 +108,7 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
     const ContactForce f =
         laws[static_cast<std::size_t>(k.material[i]) * material_count + static_cast<std::size_t>(k.material[j])]
             .evaluate(g, state);
-    out.fx[i] += f.force.x;
-    out.fy[i] += f.force.y;
-    out.fz[i] += f.force.z;
-    out.tx[i] += f.torque.x;
-    out.ty[i] += f.torque.y;
-    out.tz[i] += f.torque.z;
+    out.add(i, f.force, f.torque);
     stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
   }
 }
@@ -173,12 +168,7 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
       const std::uint32_t at = touching[c];
       const std::size_t i = half.owner[at];
       const PairShare& s = shares[half.entry[at]];
-      out.fx[i] += s.force.x;
-      out.fy[i] += s.force.y;
-      out.fz[i] += s.force.z;
-      out.tx[i] += s.torque.x;
-      out.ty[i] += s.torque.y;
-      out.tz[i] += s.torque.z;
+      out.add(i, s.force, s.torque);
     }
   };
   add(upper, scratch.upper_touching.data(), nu);
