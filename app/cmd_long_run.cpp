@@ -1,5 +1,6 @@
-// `shakebox long-run RUN_DIR`: stripe lifetimes and the autocorrelation of the density map
-// of a long run (thesis 3.5.5, figs. 3.43-3.47). Works on a run still in progress.
+// `shakebox long-run RUN_DIR`: stripe lifetimes, the autocorrelation of the density map,
+// the whole map split into panels and a tracer among the stripes, of a long run (thesis
+// 3.5.5, figs. 3.43-3.47). Works on a run still in progress.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -27,6 +28,9 @@ const bool registered = register_command([](CLI::App& root) {
   cmd->add_option("--map-cell-width", a->o.map_cell_width, "grid cell of the autocorrelated map [m]")->capture_default_str();
   cmd->add_option("--max-lag", a->o.max_lag, "largest lag of the autocorrelation [s] (0: half the run)")->capture_default_str();
   cmd->add_option("--min-lifetime", a->o.min_lifetime, "long-lived stripes live at least this long [s] (0: 5 periods)")->capture_default_str();
+  cmd->add_option("--panels", a->o.map_panels, "panels of the split density map (fig. 3.45)")->capture_default_str()->check(CLI::Range(1, 50));
+  cmd->add_option("--tracer", a->o.tracer_id, "id of the tracer particle (fig. 3.44)")->capture_default_str();
+  cmd->add_option("--tracer-until", a->o.tracer_until, "follow the tracer for this long from the first frame [s]")->capture_default_str();
   cmd->add_flag("--no-figures", a->no_figures, "data and long_run.json only");
   cmd->callback([a] {
     auto o = a->o;

@@ -29,7 +29,8 @@ TEST(LongRunCli, WritesTracksLifetimesAutocorrelationAndFigures) {
   ASSERT_EQ(shakebox("long-run " + dir.string()), 0);
   const auto out = dir / "long_run";
   for (const char* f : {"long_run.json", "stripe_tracks.csv", "stripe_count.csv", "density_autocorrelation.csv",
-                        "stripe_tracks.png", "density_autocorrelation.png"}) {
+                        "stripe_tracks.png", "density_autocorrelation.png", "density_map.h5", "tracer.csv",
+                        "density_map_split.png", "tracer.png"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   const auto j = shakebox::io::Json::parse(shakebox::io::read_text(out / "long_run.json"));

@@ -6,10 +6,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "shakebox/io/atomic_file.hpp"
+#include "shakebox/io/csv.hpp"
+#include "shakebox/io/snapshot.hpp"
 #include "synthetic_run.hpp"
 
 namespace shakebox::analysis {
@@ -128,6 +132,63 @@ TEST(AnalyseLongRun, TracksTheBandsOfASyntheticRun) {
   const io::Json reread = io::Json::parse(io::read_text(dir / "long_run" / "long_run.json"));
   EXPECT_EQ(reread.find("schema")->as_string(), "shakebox.long_run/1");
   std::filesystem::remove_all(dir);
+}
+
+TEST(AnalyseLongRun, KeepsTheMapAndFollowsTheTracerForItsTime) {
+  const auto dir = std::filesystem::temp_directory_path() / ("shakebox_long_run_map_" + std::to_string(::getpid()));
+  testing::SyntheticRun spec;
+  spec.particles = 2000;
+  spec.duration = 4.0;
+  spec.every_turning_point = false;
+  const auto files = testing::write_synthetic_run(dir, spec);
+  LongRunOptions o;
+  o.figures = false;
+  o.tracer_id = 7;
+  o.tracer_until = 2.0;
+  const io::Json j = analyse_long_run(dir, dir / "long_run", o);
+
+  // One row per frame on the frame grid; each row integrates to the mean extent 2 <R> of
+  // a sphere, since n(x) counts the spheres whose extent covers x.
+  const SpaceTimeMap map = read_space_time_map(dir / "long_run" / "density_map.h5");
+  ASSERT_EQ(map.rows(), 13u);
+  ASSERT_EQ(map.cells(), 200u);  // 0.4 m in cells of 2 mm
+  const io::Snapshot first = io::read_h5md(files.front());
+  double mean_diameter = 0.0;
+  for (double r : first.radius) mean_diameter += 2.0 * r / static_cast<double>(first.size());
+  for (std::size_t row = 0; row < map.rows(); ++row) {
+    double integral = 0.0;
+    for (std::size_t c = 0; c < map.cells(); ++c) integral += map.at(row, c) * (map.x[1] - map.x[0]);
+    EXPECT_NEAR(integral, mean_diameter, 1e-6 * mean_diameter) << "row " << row;  // float32 cells
+  }
+
+  // Frames 0.08 s + k period for k = 0..6 lie within the first 2 s; the tracer's positions
+  // are particle 7's in those snapshots.
+  const io::Json& tracer = *j.find("tracer");
+  EXPECT_EQ(tracer.find("points")->as_number(), 7.0);
+  const auto csv = io::read_text(dir / "long_run" / "tracer.csv");
+  int matched = 0;
+  for (const auto& file : files) {
+    const io::Snapshot s = io::read_h5md(file);
+    if (std::fabs(s.time - map.time.front()) > 1e-9) continue;
+    const auto i = static_cast<std::size_t>(std::find(s.id.begin(), s.id.end(), 7) - s.id.begin());
+    char row[96];
+    std::snprintf(row, sizeof row, "%s,%s", io::csv_number(s.time).c_str(), io::csv_number(s.x[i]).c_str());
+    EXPECT_NE(csv.find(row), std::string::npos) << row;
+    ++matched;
+  }
+  EXPECT_EQ(matched, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PanelRows, EqualSharesThatCoverEveryRowOnce) {
+  const auto parts = panel_rows(3979, 5);
+  ASSERT_EQ(parts.size(), 5u);
+  EXPECT_EQ(parts.front().first, 0u);
+  EXPECT_EQ(parts.back().second, 3979u);
+  for (std::size_t p = 1; p < parts.size(); ++p) EXPECT_EQ(parts[p].first, parts[p - 1].second);
+  for (const auto& [r0, r1] : parts) EXPECT_NEAR(static_cast<double>(r1 - r0), 3979.0 / 5.0, 1.0);
+  EXPECT_EQ(panel_rows(3, 5).size(), 3u);  // never an empty panel
+  EXPECT_TRUE(panel_rows(0, 5).empty());
 }
 
 }  // namespace

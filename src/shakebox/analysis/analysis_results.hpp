@@ -13,6 +13,7 @@
 #include "shakebox/analysis/run_directory.hpp"
 #include "shakebox/analysis/stripe_tracking.hpp"
 #include "shakebox/analysis/stripes.hpp"
+#include "shakebox/analysis/tracer.hpp"
 #include "shakebox/io/json.hpp"
 #include "shakebox/io/snapshot.hpp"
 
@@ -28,10 +29,6 @@ struct FrameRecord {
   std::vector<int> radius_hist_stripes;   // those spheres per radius bin
   double radius_sum_stripes = 0.0;        // [m]
   int particles_in_stripes = 0;
-};
-
-struct TracerPoint {
-  double time, x, x_unwrapped, y, z, vx, vy, vz;  // [s], [m], [m/s]
 };
 
 struct SkippedSnapshot {

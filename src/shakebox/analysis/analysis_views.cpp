@@ -45,7 +45,7 @@ void queue_view_figures(const AnalysisResults& r, FigureQueue& queue) {
   // Dark on the floor, bright one diameter up: resting, stacked and flying spheres differ.
   top.colour_min = 0.0;
   top.colour_max = std::max(2.0 * r.radius_edges.back(), *std::max_element(top.colour.begin(), top.colour.end()));
-  queue.view("top_view.png", std::move(top));
+  queue.view("top_view.png", top);  // a copy: the close-ups below start from its labels and scales
 
   const FrameRecord& f = r.frames[r.selection.frames.back()];
   double centre = 0.0;

@@ -150,7 +150,6 @@ io::Json analyze_run(const std::filesystem::path& run_dir, const std::filesystem
   r.snapshot_files = files.size();
   std::optional<MsdSeries> by_period, by_half;
   std::vector<MsdSeries> sample_series;
-  double last_x = 0.0;
   for (const SnapshotFile& file : files) {
     auto s = read_snapshot(file, r.run, r.particles, r.skipped);
     if (!s) continue;
@@ -171,14 +170,9 @@ io::Json analyze_run(const std::filesystem::path& run_dir, const std::filesystem
     f.file = file.path;
     r.frames.push_back(std::move(f));
     if (by_period) { by_period->add(*s); by_half->add(*s); }
-    // The tracer, with x unwrapped by the minimum image between successive snapshots.
-    const auto it = std::find(s->id.begin(), s->id.end(), options.tracer_id);
-    if (it != s->id.end()) {
-      const auto i = static_cast<std::size_t>(it - s->id.begin());
-      const double unwrapped = r.tracer.empty() ? s->x[i] : r.tracer.back().x_unwrapped + r.run.box.minimum_image(s->x[i] - last_x, 0);
-      last_x = s->x[i];
-      r.tracer.push_back({s->time, s->x[i], unwrapped, s->y[i], s->z[i], s->vx[i], s->vy[i], s->vz[i]});
-      r.tracer_radius = s->radius[i];
+    const std::ptrdiff_t tracer = follow_tracer(*s, options.tracer_id, r.run.box, r.tracer);
+    if (tracer >= 0) {
+      r.tracer_radius = s->radius[static_cast<std::size_t>(tracer)];
       r.tracer_found = true;
     }
   }

@@ -8,9 +8,12 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "shakebox/analysis/long_run_map.hpp"
 #include "shakebox/analysis/stripes.hpp"
+#include "shakebox/analysis/tracer.hpp"
 #include "shakebox/io/json.hpp"
 
 namespace shakebox::analysis {
@@ -43,6 +46,20 @@ struct StripeTrack {
 // `smooth` points either side); none if c has none.
 [[nodiscard]] std::optional<std::size_t> first_maximum_after_minimum(std::span<const double> c, std::size_t smooth);
 
+// Rows [r0, r1) of each of `panels` nearly equal parts of `rows` (fewer parts for fewer rows).
+[[nodiscard]] std::vector<std::pair<std::size_t, std::size_t>> panel_rows(std::size_t rows, std::size_t panels);
+
+// The whole space-time map in panels side by side, each an equal share of the run, one
+// colour bar (thesis figs. 3.43, 3.45).
+void draw_split_map(const SpaceTimeMap& map, std::size_t panels, const std::string& title,
+                    const std::filesystem::path& png);
+
+// The tracer's x against time over the centres of the stripes living at least
+// min_lifetime up to its last point (fig. 3.44).
+void draw_tracer_among_tracks(const std::vector<TracerPoint>& tracer, std::int64_t tracer_id,
+                              const std::vector<StripeTrack>& tracks, double min_lifetime, double length,
+                              const std::filesystem::path& png);
+
 struct LongRunOptions {
   double cell_width = 5e-4;           // [m] stripe detection, as `shakebox analyze`
   double stripe_threshold = 0.003;    // n(x)/N
@@ -50,11 +67,15 @@ struct LongRunOptions {
   double map_cell_width = 2e-3;       // [m] cells of the autocorrelated map
   double max_lag = 0.0;               // [s]; 0: half the run
   double min_lifetime = 0.0;          // [s] tracks shorter than this are left out of "long-lived"; 0: 5 periods
+  std::size_t map_panels = 5;         // the split map's panels (fig. 3.45), each an equal share of the run
+  std::int64_t tracer_id = 0;         // the particle followed (fig. 3.44; the thesis uses 0)
+  double tracer_until = 400.0;        // [s] of the run the tracer is followed for (fig. 3.44: the first 400 s)
   bool figures = true;
 };
 
 // Reads run_dir's stroboscopic snapshots, writes long_run.json, stripe_tracks.csv,
-// density_autocorrelation.csv and the figures into out_dir, and returns long_run.json.
+// stripe_count.csv, density_autocorrelation.csv, density_map.h5 (the map on the frame
+// grid), tracer.csv and the figures into out_dir, and returns long_run.json.
 io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
                           const LongRunOptions& options);
 

@@ -1,7 +1,8 @@
 // `shakebox long-run RUN_DIR`: one pass over the stroboscopic snapshots (one per period),
 // then the stripe tracks with their lifetimes and the map's autocorrelation, written as
-// long_run.json, stripe_tracks.csv, stripe_count.csv, density_autocorrelation.csv and the
-// figures stripe_tracks.png, stripe_lifetimes.png and density_autocorrelation.png.
+// long_run.json, stripe_tracks.csv, stripe_count.csv, density_autocorrelation.csv,
+// density_map.h5 and tracer.csv, and the figures stripe_tracks.png, stripe_lifetimes.png,
+// density_autocorrelation.png, density_map_split.png and tracer.png.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "shakebox/analysis/density_profile.hpp"
 #include "shakebox/analysis/long_run.hpp"
+#include "shakebox/analysis/map_file.hpp"
 #include "shakebox/analysis/run_directory.hpp"
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/csv.hpp"
@@ -69,6 +71,7 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
   std::vector<double> time;
   std::vector<std::vector<Stripe>> frames;
   std::vector<std::vector<float>> rows;
+  std::vector<TracerPoint> tracer;
   std::size_t skipped = 0;
   for (std::size_t k : strobe.frames) {
     io::Snapshot s;
@@ -89,6 +92,7 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
     for (double& v : d) v /= n;
     std::vector<float> row(map_cells);
     for (std::size_t c = 0; c < map_cells; ++c) row[c] = static_cast<float>(m[c] / n);
+    if (time.empty() || s.time - time.front() <= o.tracer_until) follow_tracer(s, o.tracer_id, run.box, tracer);
     time.push_back(s.time);
     frames.push_back(find_stripes(d, length, periodic, criteria));
     rows.push_back(std::move(row));
@@ -163,7 +167,26 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
                   rows_csv);
     io::write_csv_columns(out_dir / "stripe_count.csv", {"time_s", "stripes"}, {time, counts});
     io::write_csv_columns(out_dir / "density_autocorrelation.csv", {"lag_s", "C"}, {lag, c});
+    std::vector<double> t, x, xu, y, z;
+    for (const auto& p : tracer) {
+      t.push_back(p.time);
+      x.push_back(p.x);
+      xu.push_back(p.x_unwrapped);
+      y.push_back(p.y);
+      z.push_back(p.z);
+    }
+    io::write_csv_columns(out_dir / "tracer.csv", {"time_s", "x_m", "x_unwrapped_m", "y_m", "z_m"}, {t, x, xu, y, z});
   }
+  SpaceTimeMap whole;
+  whole.value = std::move(map);
+  for (std::size_t r = 0; r < grid_rows; ++r) whole.time.push_back(time.front() + static_cast<double>(r) * spacing);
+  for (std::size_t cell = 0; cell < map_cells; ++cell) {
+    whole.x.push_back((static_cast<double>(cell) + 0.5) * length / static_cast<double>(map_cells));
+  }
+  write_space_time_maps(out_dir / "density_map.h5", whole.time, whole.x,
+                        {{"density_fraction", "1",
+                          "n(x)/N: particles whose extent covers x, per particle, one row per period (NaN: no frame)",
+                          &whole.value}});
 
   io::Json j = io::Json::object();
   j["schema"] = "shakebox.long_run/1";
@@ -202,16 +225,33 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
   aj["first_maximum_C"] = peak ? io::Json(c[*peak]) : io::Json();
   aj["decay_below_1_over_e_s"] = decay ? io::Json(*decay) : io::Json();
   j["density_autocorrelation"] = aj;
+  io::Json trj = io::Json::object();
+  trj["id"] = o.tracer_id;
+  trj["points"] = tracer.size();
+  trj["until_s"] = o.tracer_until;
+  if (!tracer.empty()) {
+    double lo = tracer.front().x_unwrapped, hi = lo;
+    for (const auto& p : tracer) {
+      lo = std::min(lo, p.x_unwrapped);
+      hi = std::max(hi, p.x_unwrapped);
+    }
+    trj["x_unwrapped_span_m"] = hi - lo;
+  }
+  j["tracer"] = trj;
 
   io::Json figures = io::Json::array(), warnings = io::Json::array();
+  if (tracer.empty()) warnings.push_back("tracer id " + std::to_string(o.tracer_id) + " not found");
   if (o.figures) {
-    const auto draw = [&](const char* name, const auto& plot) {
+    const auto draw_with = [&](const char* name, const auto& render) {
       try {
-        io::plot_lines(plot, out_dir / name);
+        render(out_dir / name);
         figures.push_back(name);
       } catch (const std::exception& e) {
         warnings.push_back(std::string("figure ") + name + " not drawn: " + e.what());
       }
+    };
+    const auto draw = [&](const char* name, const io::LinePlot& plot) {
+      draw_with(name, [&](const std::filesystem::path& png) { io::plot_lines(plot, png); });
     };
     // Tracks: centre against time, a gap where a track crosses the periodic edge.
     char lived[64];
@@ -254,6 +294,17 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
                     {{lag, c, "C", "lines lw 1.5"}}, false, false, 1000, 650};
     if (peak) ac.series.push_back({{lag[*peak]}, {c[*peak]}, "first maximum " + io::csv_number(std::round(lag[*peak] * 10) / 10) + " s", "points pt 7 ps 2"});
     draw("density_autocorrelation.png", ac);
+    draw_with("density_map_split.png", [&](const std::filesystem::path& png) {
+      draw_split_map(whole, o.map_panels,
+                     "Density n(x)/N of the whole run, once per period, split into " + std::to_string(o.map_panels) +
+                         " parts (thesis figs. 3.43, 3.45)",
+                     png);
+    });
+    if (!tracer.empty()) {
+      draw_with("tracer.png", [&](const std::filesystem::path& png) {
+        draw_tracer_among_tracks(tracer, o.tracer_id, tracks, min_lifetime, length, png);
+      });
+    }
   }
   j["figures"] = figures;
   j["warnings"] = warnings;

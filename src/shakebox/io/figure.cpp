@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "shakebox/io/atomic_file.hpp"
+#include "shakebox/io/gnuplot_script.hpp"
 
 namespace shakebox::io {
 namespace {
@@ -30,13 +31,6 @@ std::optional<std::filesystem::path> find_gnuplot() {
     if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return std::nullopt;
-}
-
-// A gnuplot single-quoted string: no escapes are processed, '' stands for one quote.
-std::string gp_string(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
 }
 
 // A POSIX shell single-quoted word.
@@ -66,24 +60,13 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-// Perceptually uniform (viridis) so that the colour read off the bar is the value.
-constexpr const char* kPalette =
-    "set palette defined (0 '#440154', 0.13 '#482878', 0.25 '#3e4989', 0.38 '#31688e', 0.5 '#26828e', "
-    "0.63 '#1f9e89', 0.75 '#35b779', 0.88 '#6ece58', 1 '#fde725')\n";
-
 std::string header(const std::string& title, const std::string& xlabel, const std::string& ylabel, int width,
                    int height) {
   std::string s = "set encoding utf8\n";
   s += "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
        " noenhanced font 'DejaVu Sans,12' linewidth 1.5\n";
-  s += "set title " + gp_string(title) + "\n";
-  s += "set xlabel " + gp_string(xlabel) + "\nset ylabel " + gp_string(ylabel) + "\n";
+  s += "set title " + gp_quote(title) + "\n";
+  s += "set xlabel " + gp_quote(xlabel) + "\nset ylabel " + gp_quote(ylabel) + "\n";
   s += "set tics out nomirror\nset border 3\n";
   return s;
 }
@@ -99,7 +82,7 @@ void run_gnuplot(const std::string& script, const ScratchDir& dir, const std::fi
     const auto log_file = dir.path() / "gnuplot.log";
     {
       std::ofstream out(script_file);
-      out << "set output " << gp_string(std::filesystem::absolute(temporary).string()) << "\n" << script
+      out << "set output " << gp_quote(std::filesystem::absolute(temporary).string()) << "\n" << script
           << "\nunset output\n";
       if (!out) throw std::runtime_error("cannot write " + script_file.string());
     }
@@ -140,7 +123,7 @@ void plot_lines(const LinePlot& plot, const std::filesystem::path& png) {
       const bool valid = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) &&
                          (!plot.log_x || s.x[i] > 0.0) && (!plot.log_y || s.y[i] > 0.0);
       if (valid) {
-        out << number(s.x[i]) << ' ' << number(s.y[i]) << '\n';
+        out << gp_number(s.x[i]) << ' ' << gp_number(s.y[i]) << '\n';
         any = true;
       } else {
         out << '\n';
@@ -149,8 +132,8 @@ void plot_lines(const LinePlot& plot, const std::filesystem::path& png) {
     if (!out) throw std::runtime_error("cannot write " + file.string());
     if (!any) continue;
     if (!plots.empty()) plots += ", \\\n  ";
-    plots += gp_string(file.string()) + " using 1:2 with " + s.style +
-             (s.title.empty() ? std::string(" notitle") : " title " + gp_string(s.title));
+    plots += gp_quote(file.string()) + " using 1:2 with " + s.style +
+             (s.title.empty() ? std::string(" notitle") : " title " + gp_quote(s.title));
   }
   if (plots.empty()) {
     script += "set label 'no data' at graph 0.5, 0.5 center\nplot [0:1][0:1] NaN notitle\n";
@@ -165,8 +148,8 @@ void plot_heatmap(const HeatMap& map, const std::filesystem::path& png) {
   if (map.z.size() != nx * ny) throw std::invalid_argument("plot_heatmap: z must hold x.size() * y.size() values");
   const ScratchDir dir;
   std::string script = header(map.title, map.xlabel, map.ylabel, map.width_px, map.height_px);
-  script += kPalette;
-  script += "set cblabel " + gp_string(map.colorbar_label) + "\nset colorbox\n";
+  script += gp_viridis();
+  script += "set cblabel " + gp_quote(map.colorbar_label) + "\nset colorbox\n";
   if (nx == 0 || ny == 0) {
     script += "set label 'no data' at graph 0.5, 0.5 center\nplot [0:1][0:1] NaN notitle\n";
     run_gnuplot(script, dir, png);
@@ -177,9 +160,9 @@ void plot_heatmap(const HeatMap& map, const std::filesystem::path& png) {
   const auto last_half = [](const std::vector<double>& c) {
     return c.size() > 1 ? 0.5 * (c[c.size() - 1] - c[c.size() - 2]) : 0.5;
   };
-  script += "set xrange [" + number(map.x.front() - first_half(map.x)) + ":" + number(map.x.back() + last_half(map.x)) +
-            "]\nset yrange [" + number(map.y.front() - first_half(map.y)) + ":" +
-            number(map.y.back() + last_half(map.y)) + "]\n";
+  script += "set xrange [" + gp_number(map.x.front() - first_half(map.x)) + ":" + gp_number(map.x.back() + last_half(map.x)) +
+            "]\nset yrange [" + gp_number(map.y.front() - first_half(map.y)) + ":" +
+            gp_number(map.y.back() + last_half(map.y)) + "]\n";
   // gnuplot's binary nonuniform matrix: N, x_0..x_N-1, then per row y, z_0..z_N-1 (float32).
   const auto file = dir.path() / "map.bin";
   {
@@ -205,7 +188,7 @@ void plot_heatmap(const HeatMap& map, const std::filesystem::path& png) {
     return true;
   };
   const bool pixels = !regular(map.x) || !regular(map.y);
-  script += "plot " + gp_string(file.string()) + " binary matrix with image" + (pixels ? " pixels" : "") + " notitle\n";
+  script += "plot " + gp_quote(file.string()) + " binary matrix with image" + (pixels ? " pixels" : "") + " notitle\n";
   run_gnuplot(script, dir, png);
 }
 

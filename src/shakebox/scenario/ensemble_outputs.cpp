@@ -11,9 +11,14 @@
 #include "shakebox/io/csv.hpp"
 #include "shakebox/io/figure.hpp"
 #include "shakebox/scenario/ensemble.hpp"
-#include "shakebox/scenario/ensemble_gnuplot.hpp"
+#include "shakebox/io/gnuplot_script.hpp"
 
 namespace shakebox::scenario {
+
+using io::GnuplotScript;
+using io::gp_number;
+using io::gp_quote;
+using io::gp_viridis;
 
 namespace fs = std::filesystem;
 

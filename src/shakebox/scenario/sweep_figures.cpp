@@ -9,10 +9,15 @@
 #include <optional>
 
 #include "shakebox/analysis/long_run_map.hpp"
-#include "shakebox/scenario/ensemble_gnuplot.hpp"
+#include "shakebox/io/gnuplot_script.hpp"
 #include "shakebox/scenario/sweep.hpp"
 
 namespace shakebox::scenario {
+
+using io::GnuplotScript;
+using io::gp_number;
+using io::gp_quote;
+using io::gp_viridis;
 
 namespace {
 

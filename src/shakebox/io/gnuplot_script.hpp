@@ -1,14 +1,15 @@
-// Figures of several panels for the studies (ensemble maps in the layout of thesis fig.
-// 3.27, the sweep's mosaic of fig. 3.30, comparisons of figs. 3.38-3.39): a gnuplot
-// script with its data files in a private temporary directory, drawn into a PNG that is
-// written atomically. io/figure.hpp draws the single-panel figures.
+// Figures of several panels (ensemble maps in the layout of thesis fig. 3.27, the sweep's
+// mosaic of fig. 3.30, comparisons of figs. 3.38-3.39, the long run's split map of fig.
+// 3.45): a gnuplot script with its data files in a private temporary directory, drawn
+// into a PNG that is written atomically. io/figure.hpp draws the single-panel figures
+// with the quoting and palette declared here.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace shakebox::scenario {
+namespace shakebox::io {
 
 class GnuplotScript {
  public:
@@ -44,4 +45,4 @@ class GnuplotScript {
 // The viridis palette the single-panel maps use.
 [[nodiscard]] const char* gp_viridis();
 
-}  // namespace shakebox::scenario
+}  // namespace shakebox::io

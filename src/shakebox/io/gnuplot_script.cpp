@@ -1,5 +1,5 @@
 // gnuplot runs on a script file; its log is quoted when it fails.
-#include "shakebox/scenario/ensemble_gnuplot.hpp"
+#include "shakebox/io/gnuplot_script.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/figure.hpp"
 
-namespace shakebox::scenario {
+namespace shakebox::io {
 
 namespace fs = std::filesystem;
 
@@ -117,11 +117,11 @@ std::string GnuplotScript::columns(const std::vector<std::vector<double>>& cols)
 }
 
 void GnuplotScript::draw(const fs::path& png, int width, int height) const {
-  if (!io::gnuplot_available()) {
+  if (!gnuplot_available()) {
     throw std::runtime_error("cannot draw " + png.string() +
                              ": gnuplot not found on PATH (install Debian's gnuplot-nox, or skip figures)");
   }
-  io::write_atomic(png, [&](const fs::path& temporary) {
+  write_atomic(png, [&](const fs::path& temporary) {
     const fs::path script_file = dir_ / "figure.gp", log_file = dir_ / "gnuplot.log";
     {
       std::ofstream out(script_file);
@@ -138,7 +138,7 @@ void GnuplotScript::draw(const fs::path& png, int width, int height) const {
     if (rc != 0 || !drawn) {
       std::string log;
       try {
-        log = io::read_text(log_file);
+        log = read_text(log_file);
       } catch (const std::exception&) {
       }
       if (log.size() > 600) log = log.substr(0, 600) + "...";
@@ -147,4 +147,4 @@ void GnuplotScript::draw(const fs::path& png, int width, int height) const {
   });
 }
 
-}  // namespace shakebox::scenario
+}  // namespace shakebox::io
