@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/law_choice.hpp"
 #include "../reference_contacts.hpp"
@@ -77,5 +79,39 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(moved_fused.lo[a], moved_separate.lo[a]);
     EXPECT_EQ(moved_fused.hi[a], moved_separate.hi[a]);
+  }
+}
+
+// The rebuild criterion's bounds from the vectorised pass are those of including each
+// sphere's displacement one by one, bit for bit, for any split into blocks: the list is
+// rebuilt at the same step whatever the thread count.
+TEST(UpdatePass, DisplacementBoundsMatchOneByOneForAnySplit) {
+  const std::size_t n = 777;
+  const core::Particles start = spheres_on_floor(n, 3);
+  core::Box box;  // closed: displacements need no minimum image
+  integrate::KickDrift kd;
+  kd.timestep = 1e-3;  // long, so that the spheres move by ~1e-4 m
+  kd.gravity = {0.0, 0.0, -10.0};
+  kd.kick_translation = 1.0;
+  kd.kick_rotation = 1.0;
+  const std::vector<double> x_ref = start.x, y_ref = start.y, z_ref = start.z;
+  const double shift[3] = {2e-5, -1e-5, -3e-5};
+  for (std::size_t split : {std::size_t{0}, std::size_t{5}, std::size_t{388}, std::size_t{776}}) {
+    core::Particles p = start;
+    neighbor::DisplacementBounds a, b;
+    std::copy(shift, shift + 3, a.shift);
+    std::copy(shift, shift + 3, b.shift);
+    integrate::kick_drift(p, kd, 0, split, box, x_ref.data(), y_ref.data(), z_ref.data(), a);
+    integrate::kick_drift(p, kd, split, n, box, x_ref.data(), y_ref.data(), z_ref.data(), b);
+    a.merge(b);
+    neighbor::DisplacementBounds one_by_one;
+    std::copy(shift, shift + 3, one_by_one.shift);
+    for (std::size_t i = 0; i < n; ++i) one_by_one.include(p.x[i] - x_ref[i], p.y[i] - y_ref[i], p.z[i] - z_ref[i]);
+    ASSERT_GT(one_by_one.reach_squared, 1e-10);
+    EXPECT_EQ(a.reach_squared, one_by_one.reach_squared) << "split " << split;
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_EQ(a.lo[axis], one_by_one.lo[axis]);
+      EXPECT_EQ(a.hi[axis], one_by_one.hi[axis]);
+    }
   }
 }

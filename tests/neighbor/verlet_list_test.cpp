@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <set>
 
 #include "shakebox/core/rng.hpp"
@@ -92,6 +93,56 @@ TEST(DisplacementBounds, RelativeDisplacementsSpanTheBox) {
   EXPECT_DOUBLE_EQ(a.diagonal_squared(), 0.003 * 0.003 + 0.0004 * 0.0004);
   neighbor::DisplacementBounds empty;
   EXPECT_EQ(empty.diagonal_squared(), 0.0);
+}
+
+// Spheres spread alike in every direction: the corners of the bounding box are made by
+// different spheres, and 2 max |d - c| about its centre is the true largest relative
+// displacement, sqrt(3) below the diagonal.
+TEST(DisplacementBounds, AnIsotropicSpreadIsBoundedByTheSphereAroundTheShift) {
+  neighbor::DisplacementBounds b;
+  const double rho = 1e-4;
+  for (int a = 0; a < 3; ++a) {
+    double d[3] = {0.0, 0.0, 0.0};
+    for (double sign : {-1.0, 1.0}) {
+      d[a] = sign * rho;
+      b.include(d[0], d[1], d[2]);
+    }
+  }
+  EXPECT_DOUBLE_EQ(b.diagonal_squared(), 12.0 * rho * rho);
+  EXPECT_DOUBLE_EQ(b.relative_squared(), 4.0 * rho * rho);
+  double c[3];
+  b.centre(c);
+  EXPECT_EQ(c[0], 0.0);
+  EXPECT_EQ(c[2], 0.0);
+}
+
+// The criterion's premise, for random displacements and random (stale) shifts: the bound
+// is never below the largest |d_i - d_j|, and it is the diagonal when that is smaller.
+TEST(DisplacementBounds, NeverBelowTheLargestRelativeDisplacement) {
+  core::Rng rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    neighbor::DisplacementBounds b;
+    for (double& c : b.shift) c = 2e-4 * (rng.uniform() - 0.5);
+    std::vector<std::array<double, 3>> d(20);
+    for (auto& v : d) {
+      for (double& x : v) x = 1e-4 * (rng.uniform() - 0.5) + (trial % 2 == 0 ? 3e-4 : 0.0);
+      b.include(v[0], v[1], v[2]);
+    }
+    double largest = 0.0;
+    for (const auto& p : d) {
+      for (const auto& q : d) {
+        largest = std::max(largest, (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                        (p[2] - q[2]) * (p[2] - q[2]));
+      }
+    }
+    EXPECT_GE(b.relative_squared(), largest * (1.0 - 1e-12)) << "trial " << trial;
+    EXPECT_LE(b.relative_squared(), b.diagonal_squared());
+  }
+  // A layer carried as a whole, far from the shift: the diagonal (zero) decides.
+  neighbor::DisplacementBounds carried;
+  carried.shift[0] = 0.01;
+  for (int i = 0; i < 5; ++i) carried.include(0.003, -0.001, 0.0);
+  EXPECT_EQ(carried.relative_squared(), 0.0);
 }
 
 // Threads build the list in blocks (collect_rows, arrange, place_rows): any split must give

@@ -49,8 +49,7 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
            p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(),
            p.tz.data(), k.law_vx, k.law_vy, k.law_vz, p.inv_mass.data(), p.inv_inertia.data(),
            p.radius.data(), x_ref, y_ref, z_ref, dt, k.kick_translation * dt, k.kick_rotation * dt,
-           k.gravity.x, k.gravity.y, k.gravity.z, k.confine_to_floor, pb, local, first, last, moved.lo,
-           moved.hi);
+           k.gravity.x, k.gravity.y, k.gravity.z, k.confine_to_floor, pb, local, first, last, moved);
   };
   const bool law_velocity = k.law_vx != nullptr;
   if (law_velocity && k.clear_forces) pass(update_block<true, true, LocalForce>);

@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "shakebox/core/vec3.hpp"
+#include "shakebox/neighbor/verlet_list.hpp"
 
 namespace shakebox::integrate {
 
@@ -46,13 +47,15 @@ template <bool kLawVelocity, bool kClearForces, class LocalForce>
     double* __restrict law_vz, const double* __restrict im, const double* __restrict ii,
     const double* __restrict r, const double* __restrict x_ref, const double* __restrict y_ref,
     const double* __restrict z_ref, double dt, double kt, double kr, double gx, double gy, double gz, bool confine,
-    const PeriodicLengths pb, const LocalForce local, std::size_t first, std::size_t last, double* lo,
-    double* hi) noexcept {
+    const PeriodicLengths pb, const LocalForce local, std::size_t first, std::size_t last,
+    neighbor::DisplacementBounds& moved) noexcept {
   const double z_cap = confine ? 0.0 : 1e300;  // eq. 3.28 as min(z, R + z_cap)
-  double lo0 = lo[0], lo1 = lo[1], lo2 = lo[2];
-  double hi0 = hi[0], hi1 = hi[1], hi2 = hi[2];
+  double lo0 = moved.lo[0], lo1 = moved.lo[1], lo2 = moved.lo[2];
+  double hi0 = moved.hi[0], hi1 = moved.hi[1], hi2 = moved.hi[2];
+  double reach2 = moved.reach_squared;
+  const double shift[3] = {moved.shift[0], moved.shift[1], moved.shift[2]};
   const double h = 0.5 * dt;
-#pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2)
+#pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2, reach2)
   for (std::size_t i = first; i < last; ++i) {
     double fxi = fx[i], fyi = fy[i], fzi = fz[i];
     double txi = tx[i], tyi = ty[i], tzi = tz[i];
@@ -104,9 +107,12 @@ template <bool kLawVelocity, bool kClearForces, class LocalForce>
     hi0 = dx > hi0 ? dx : hi0;
     hi1 = dy > hi1 ? dy : hi1;
     hi2 = dz > hi2 ? dz : hi2;
+    const double r2 = neighbor::DisplacementBounds::reach_from_shift_squared(dx, dy, dz, shift);
+    reach2 = r2 > reach2 ? r2 : reach2;
   }
-  lo[0] = lo0; lo[1] = lo1; lo[2] = lo2;
-  hi[0] = hi0; hi[1] = hi1; hi[2] = hi2;
+  moved.lo[0] = lo0; moved.lo[1] = lo1; moved.lo[2] = lo2;
+  moved.hi[0] = hi0; moved.hi[1] = hi1; moved.hi[2] = hi2;
+  moved.reach_squared = reach2;
 }
 
 }  // namespace shakebox::integrate

@@ -103,6 +103,7 @@ void each_state_array(sim::SimulationState& s, F&& f) {
   f("x_ref", s.x_ref); f("y_ref", s.y_ref); f("z_ref", s.z_ref);
   f("list_offsets", s.list_offsets); f("list_neighbors", s.list_neighbors);
   f("list_upper_offsets", s.list_upper_offsets);
+  f("list_shift", s.list_shift);
   f("pair_history", s.pair_history); f("wall_history", s.wall_history);
 }
 
@@ -146,7 +147,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   each_state_array(c.state, [&](const char* name, auto& v) {
     // Checkpoints written before the list kept its halves lack their split: the list
     // then takes the partner of higher index as a pair's upper entry.
-    if (std::string(name) == "list_upper_offsets" && !r.has(name)) return;
+    // Those written before the rebuild criterion kept its shift start from zero shift.
+    if ((std::string(name) == "list_upper_offsets" || std::string(name) == "list_shift") && !r.has(name)) return;
     r.get(name, v);
   });
   each_state_value(c.state, [&](const char* name, auto& v) { r.get_value(name, v); });

@@ -4,6 +4,7 @@
 // valid while relative displacements stay below the skin (see needs_rebuild).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -113,29 +114,40 @@ class VerletList {
   std::vector<std::size_t> cell_of_particle_, slot_of_particle_;  // scratch, reused between builds
 };
 
-// Rebuild criterion. For any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c|; with c
-// the centre of the bounding box of the particles' present displacements from where the
-// list was built, no pair can have closed the skin while that box's diagonal is shorter
-// than the skin. Only present positions matter, so the box is taken anew each step. A layer carried as
-// a whole by the tray therefore keeps its list. Min and max are exact in any order, so
-// the decision is the same for any thread count.
+// Rebuild criterion. No pair can have closed the skin while |d_i - d_j| < skin for every
+// pair of present displacements d from where the list was built; two bounds on that
+// largest relative displacement are kept, and the smaller is used:
+// - the diagonal of the bounding box of all d (a layer carried as a whole by the tray
+//   keeps its list, whatever the distance it is carried);
+// - for any common shift c, |d_i - d_j| <= |d_i - c| + |d_j - c| <= 2 max_k |d_k - c|, with
+//   c the centre of the previous step's bounding box (a step older, still a bound). For
+//   spheres spreading alike in every direction this is up to sqrt(3) tighter than the
+//   diagonal: the box's corners are made by different spheres along each axis.
+// Only present positions matter, so both are taken anew each step. Min and max are exact
+// in any order, so the decision is the same for any thread count.
 struct DisplacementBounds {
   static constexpr double kEmptyLo = 1e300, kEmptyHi = -1e300;
   double lo[3] = {kEmptyLo, kEmptyLo, kEmptyLo};
   double hi[3] = {kEmptyHi, kEmptyHi, kEmptyHi};
+  double shift[3] = {0.0, 0.0, 0.0};  // c [m], set before a pass, kept by reset()
+  double reach_squared = 0.0;         // max |d - c|^2 [m^2]
   void reset() noexcept {
     for (int a = 0; a < 3; ++a) { lo[a] = kEmptyLo; hi[a] = kEmptyHi; }
+    reach_squared = 0.0;
   }
   void include(double dx, double dy, double dz) noexcept {
     lo[0] = dx < lo[0] ? dx : lo[0]; hi[0] = dx > hi[0] ? dx : hi[0];
     lo[1] = dy < lo[1] ? dy : lo[1]; hi[1] = dy > hi[1] ? dy : hi[1];
     lo[2] = dz < lo[2] ? dz : lo[2]; hi[2] = dz > hi[2] ? dz : hi[2];
+    const double r2 = reach_from_shift_squared(dx, dy, dz, shift);
+    reach_squared = r2 > reach_squared ? r2 : reach_squared;
   }
   void merge(const DisplacementBounds& o) noexcept {
     for (int a = 0; a < 3; ++a) {
       lo[a] = o.lo[a] < lo[a] ? o.lo[a] : lo[a];
       hi[a] = o.hi[a] > hi[a] ? o.hi[a] : hi[a];
     }
+    reach_squared = o.reach_squared > reach_squared ? o.reach_squared : reach_squared;
   }
   [[nodiscard]] double diagonal_squared() const noexcept {
     double s = 0.0;
@@ -144,6 +156,22 @@ struct DisplacementBounds {
       s += (hi[a] - lo[a]) * (hi[a] - lo[a]);
     }
     return s;
+  }
+  // The bound on max |d_i - d_j|, squared, that the rebuild is decided on.
+  [[nodiscard]] double relative_squared() const noexcept {
+    const double around_shift = 4.0 * reach_squared;
+    const double diagonal = diagonal_squared();
+    return around_shift < diagonal ? around_shift : diagonal;
+  }
+  // The bounding box's centre, the next step's shift (zero when nothing was included).
+  void centre(double c[3]) const noexcept {
+    for (int a = 0; a < 3; ++a) c[a] = hi[a] < lo[a] ? 0.0 : 0.5 * (lo[a] + hi[a]);
+  }
+  // Explicit fused multiply-adds: the same bits in a vectorised loop and in its scalar
+  // remainder, whatever the compiler would contract.
+  static double reach_from_shift_squared(double dx, double dy, double dz, const double c[3]) noexcept {
+    const double ex = dx - c[0], ey = dy - c[1], ez = dz - c[2];
+    return std::fma(ex, ex, std::fma(ey, ey, ez * ez));
   }
 };
 

@@ -122,6 +122,8 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   y_ref_ = std::move(st.y_ref);
   z_ref_ = std::move(st.z_ref);
   list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors), std::move(st.list_upper_offsets));
+  // Older checkpoints lack the shift; zero is a bound too, only a looser one.
+  if (st.list_shift.size() == 3) std::copy(st.list_shift.begin(), st.list_shift.end(), list_shift_);
   pair_flags_.resize(list_.entries() / 2);
   pair_shares_.resize(list_.entries());
   pair_history_ = std::move(st.pair_history);
@@ -155,6 +157,7 @@ SimulationState Simulation::state() const {
   st.list_offsets = list_.offsets();
   st.list_upper_offsets = list_.upper_offsets();
   st.list_neighbors = list_.neighbors();
+  st.list_shift.assign(std::begin(list_shift_), std::end(list_shift_));
   st.pair_history = pair_history_;
   st.wall_history = wall_history_;
   st.list_builds = list_builds_;
@@ -271,6 +274,7 @@ void Simulation::rebuild_carry(std::size_t first, std::size_t last) {
 
 void Simulation::rebuild_end() {
   if (has_history_) pair_history_.swap(new_history_);
+  for (double& c : list_shift_) c = 0.0;
   track_planes();
   if (has_history_) {
     // A sphere that is no candidate of a plane cannot be touching it.
@@ -370,6 +374,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     ThreadSlot& slot = slots_[static_cast<std::size_t>(tid)];
     PhaseClock clock;
     auto lap = [&](double& total) { if (tid == 0) clock.lap(total); };
+    std::copy(std::begin(list_shift_), std::end(list_shift_), slot.moved.shift);
     // The step's own barrier (spin_barrier.hpp), set up once per call behind OpenMP's.
     if (tid == 0) step_barrier_.reset(team);
 #pragma omp barrier
@@ -431,7 +436,12 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
       step_barrier_.wait();
       neighbor::DisplacementBounds all;
       for (int t = 0; t < team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
-      if (all.diagonal_squared() >= skin2 || plane_candidates_.exhausted(all)) {
+      // Every thread decides alike and keeps the shift for its own next pass (merge reads
+      // the other fields only); a new list starts from zero displacement.
+      const bool rebuild = all.relative_squared() >= skin2 || plane_candidates_.exhausted(all);
+      all.centre(slot.moved.shift);
+      if (rebuild) {
+        for (double& c : slot.moved.shift) c = 0.0;
         if (tid == 0) rebuild_begin();
         step_barrier_.wait();
         rebuild_rows(slot, first, last);
@@ -461,6 +471,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     }
   }
   for (const auto& slot : slots_) overlaps_.merge(slot.overlaps);
+  std::copy(std::begin(slots_[0].moved.shift), std::end(slots_[0].moved.shift), list_shift_);
   timers_.integration += local.integration;
   timers_.neighbor += local.neighbor;
   timers_.pairs += local.pairs;

@@ -166,6 +166,7 @@ class Simulation {
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
   neighbor::PlaneCandidates plane_candidates_;
   std::vector<double> x_ref_, y_ref_, z_ref_;
+  double list_shift_[3] = {0.0, 0.0, 0.0};  // [m] the rebuild criterion's shift (DisplacementBounds)
   std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
   // One slot per list entry for laws evaluated once per pair (contact::pair_forces_once).
   std::vector<std::uint8_t> pair_flags_;

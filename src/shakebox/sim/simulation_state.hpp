@@ -19,6 +19,7 @@ struct SimulationState {
   std::vector<std::size_t> list_offsets;
   std::vector<std::size_t> list_upper_offsets;  // where each row's upper entries end (VerletList)
   std::vector<std::uint32_t> list_neighbors;
+  std::vector<double> list_shift;  // the rebuild criterion's shift c [m] (3 values; none: zero)
   std::vector<contact::TangentialCundallStrack::State> pair_history, wall_history;
   std::int64_t list_builds = 0;
   double start_time = 0.0;
