@@ -37,13 +37,14 @@ void draw_split_map(const SpaceTimeMap& map, std::size_t panels, const std::stri
     }
   }
   const double top = n > 0 && sum > 0.0 ? 4.0 * sum / static_cast<double>(n) : 1.0;
-  const int panel_px = 300, width = static_cast<int>(parts.size()) * panel_px + 170, height = 900;
+  const int panel_px = 300, width = static_cast<int>(parts.size()) * panel_px + 210, height = 900;
   io::GnuplotScript gp;
   gp.script += io::gp_viridis();
   gp.script += "set cbrange [0:" + io::gp_number(top) + "]\nunset key\nset tics out nomirror\n";
   gp.script += "set xlabel 'x [m]'\nset xtics " + io::gp_number(map.x.back() > 0.2 ? 0.1 : 0.05) + "\n";
   gp.script += "set multiplot title " + io::gp_quote(title) + "\n";
-  const double right_edge = 1.0 - 120.0 / width;
+  // Room right of the panels for the colour bar, its tic labels and its own label.
+  const double right_edge = 1.0 - 160.0 / width;
   const double hx = map.cells() > 1 ? 0.5 * (map.x[1] - map.x[0]) : 0.25;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const auto [r0, r1] = parts[p];

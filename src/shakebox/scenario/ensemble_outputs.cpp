@@ -63,7 +63,7 @@ void density_maps(const EnsembleOptions& o, EnsembleResult& r) {
   const std::size_t cols = n <= 3 ? n : n <= 4 ? 2 : 3;
   const std::size_t rows = (n + cols - 1) / cols;
   const int pw = 420, ph = 380;
-  const int width = static_cast<int>(cols) * pw + 150, height = static_cast<int>(rows) * ph + 60;
+  const int width = static_cast<int>(cols) * pw + 190, height = static_cast<int>(rows) * ph + 60;
   GnuplotScript gp;
   gp.script += gp_viridis();
   const double top_value = mean > 0.0 ? 4.0 * mean : 0.0;
@@ -71,7 +71,8 @@ void density_maps(const EnsembleOptions& o, EnsembleResult& r) {
   gp.script += "unset key\nset tics out nomirror\nset xlabel 'x [m]' offset 0,0.5\nset ylabel 't [s]' offset 1.5,0\n";
   gp.script += "set multiplot title " +
                gp_quote("Density n(x)/N over time for " + std::to_string(n) + " samples (thesis fig. 3.27 layout)") + "\n";
-  const double right_edge = 1.0 - 110.0 / width;
+  // Room right of the panels for the colour bar, its tic labels and its own label.
+  const double right_edge = 1.0 - 150.0 / width;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& [s, map] = maps[k];
     const std::size_t col = k % cols, row = k / cols;

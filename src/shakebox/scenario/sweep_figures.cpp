@@ -288,7 +288,8 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
                gp_quote("Space-time maps n(x)/N per point (x across, time upward" +
                         (o.duration > 0.0 ? " from 0 to " + gp_number(o.duration) + " s" : std::string()) + "): " +
                         o.axes[0].label() + " left to right" +
-                        (o.axes.size() > 1 ? ", " + o.axes[1].label() + " bottom to top" : std::string())) +
+                        (o.axes.size() > 1 ? ", " + o.axes[1].label() + " bottom to top" : std::string()) +
+                        "; * stopped early") +
                " font ',11'\n";
   const int colour_bar = 110;  // pixels right of the panels for the shared colour bar
   const double left = 100.0 / width, right = 1.0 - (40.0 + colour_bar) / width, bottom = 70.0 / height,
@@ -305,7 +306,8 @@ void mosaic(const SweepOptions& o, SweepResult& r, const std::vector<double>& xs
                    gp_number(y0 + ph - 0.018) + "\n";
       std::string title = gp_number(p.values[0]);
       if (o.axes.size() > 1) title += ", " + gp_number(p.values[1]);
-      if (p.measured) title += "  " + code(p.verdict.region);
+      // A stopped run is classified from what it reached, marked as on the region map.
+      if (p.measured) title += "  " + code(p.verdict.region) + (p.state == PointState::failed ? "*" : "");
       gp.script += "set title " + gp_quote(title) + " font ',8' offset 0,-0.8\n";
       const auto found = maps.find(p.name);
       if (found == maps.end()) {
