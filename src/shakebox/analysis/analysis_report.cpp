@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shakebox/analysis/analysis_results.hpp"
+#include "shakebox/analysis/report_sections.hpp"
 #include "shakebox/io/atomic_file.hpp"
 
 namespace shakebox::analysis {
@@ -268,13 +269,7 @@ void write_analysis_report(const AnalysisResults& r, const io::Json& j) {
     }
     md += "\n";
   }
-  for (const auto& n : r.notes) md += "Note: " + n + ".\n\n";
-  for (const auto& w : r.warnings) md += "**Warning:** " + w + ".\n\n";
-  md += "## Figures\n\n";
-  for (const auto& f : r.figures) md += "### " + f + "\n\n![" + f + "](" + f + ")\n\n";
-  md += "## Files\n\n";
-  for (const auto& f : r.data_files) md += "- `" + f + "`\n";
-  md += "\nAnalysed in " + fmt("%.2f", r.elapsed) + " s. Keys of analysis.json: docs/analysis.md.\n";
+  md += report_tail({r.notes, r.warnings, r.figures, r.data_files, r.elapsed, "analysis.json: docs/analysis.md"});
   io::write_text_atomic(r.out_dir / "report.md", md);
 }
 

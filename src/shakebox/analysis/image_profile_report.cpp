@@ -10,6 +10,7 @@
 
 #include "shakebox/analysis/image_profile_report.hpp"
 #include "shakebox/analysis/map_file.hpp"
+#include "shakebox/analysis/report_sections.hpp"
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/csv.hpp"
 #include "shakebox/io/figure.hpp"
@@ -208,13 +209,7 @@ void write_image_profile_report(const ImageProfileResults& r, const io::Json& j)
         " (d = " + fmt("%g", o.grain_diameter) + " m), above " + fmt("%g", o.stripe_threshold) + " over at least " +
         fmt("%g", o.stripe_min_width) + " m, on " + std::to_string(r.cell_x.size()) + " cells: the criteria of "
         "`shakebox analyze`.\n\n";
-  for (const auto& n : r.notes) md += "Note: " + n + ".\n\n";
-  for (const auto& w : r.warnings) md += "**Warning:** " + w + ".\n\n";
-  md += "## Figures\n\n";
-  for (const auto& f : r.figures) md += "### " + f + "\n\n![" + f + "](" + f + ")\n\n";
-  md += "## Files\n\n";
-  for (const auto& f : r.data_files) md += "- `" + f + "`\n";
-  md += "\nAnalysed in " + fmt("%.2f", r.elapsed) + " s. Keys of analysis.json: docs/image-profile.md.\n";
+  md += report_tail({r.notes, r.warnings, r.figures, r.data_files, r.elapsed, "analysis.json: docs/image-profile.md"});
   io::write_text_atomic(r.out_dir / "report.md", md);
 }
 
