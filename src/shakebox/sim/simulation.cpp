@@ -95,6 +95,24 @@ Simulation::Simulation(core::Particles particles, const core::Box& box,
   rebuild_list();
 }
 
+template <class Self, class State, class F>
+void Simulation::each_saved(Self& sim, State& st, F&& f) {
+  f(sim.law_vx_, st.law_vx);
+  f(sim.law_vy_, st.law_vy);
+  f(sim.law_vz_, st.law_vz);
+  f(sim.x_ref_, st.x_ref);
+  f(sim.y_ref_, st.y_ref);
+  f(sim.z_ref_, st.z_ref);
+  f(sim.pair_history_, st.pair_history);
+  f(sim.wall_history_, st.wall_history);
+  f(sim.list_builds_, st.list_builds);
+  f(sim.forces_current_, st.forces_current);
+  f(sim.thesis_started_, st.thesis_started);
+  f(sim.overlaps_.max_overlap, st.max_overlap);
+  f(sim.overlaps_.max_fraction, st.max_overlap_fraction);
+  f(sim.timers_, st.timers);
+}
+
 Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<boundary::Plane> planes,
                        const ContactSetup& contacts, const Settings& settings)
     : p_(std::move(st.particles)),
@@ -115,25 +133,12 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
       (!has_history_ || (st.pair_history.size() == st.list_neighbors.size() &&
                          st.wall_history.size() == planes_.size() * n));
   if (!sizes_match) throw std::invalid_argument("saved state does not fit this configuration");
-  law_vx_ = std::move(st.law_vx);
-  law_vy_ = std::move(st.law_vy);
-  law_vz_ = std::move(st.law_vz);
-  x_ref_ = std::move(st.x_ref);
-  y_ref_ = std::move(st.y_ref);
-  z_ref_ = std::move(st.z_ref);
+  each_saved(*this, st, [](auto& member, auto& field) { member = std::move(field); });
   list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors), std::move(st.list_upper_offsets));
   // Older checkpoints lack the shift; zero is a bound too, only a looser one.
   if (st.list_shift.size() == 3) std::copy(st.list_shift.begin(), st.list_shift.end(), list_shift_);
   pair_flags_.resize(list_.entries() / 2);
   pair_shares_.resize(list_.entries());
-  pair_history_ = std::move(st.pair_history);
-  wall_history_ = std::move(st.wall_history);
-  list_builds_ = st.list_builds;
-  forces_current_ = st.forces_current;
-  thesis_started_ = st.thesis_started;
-  overlaps_.max_overlap = st.max_overlap;
-  overlaps_.max_fraction = st.max_overlap_fraction;
-  timers_ = st.timers;
   track_planes();
 }
 
@@ -148,27 +153,14 @@ void Simulation::select_laws(const ContactSetup& contacts) {
 SimulationState Simulation::state() const {
   SimulationState st;
   st.particles = p_;
-  st.law_vx = law_vx_;
-  st.law_vy = law_vy_;
-  st.law_vz = law_vz_;
-  st.x_ref = x_ref_;
-  st.y_ref = y_ref_;
-  st.z_ref = z_ref_;
+  each_saved(*this, st, [](const auto& member, auto& field) { field = member; });
   st.list_offsets = list_.offsets();
   st.list_upper_offsets = list_.upper_offsets();
   st.list_neighbors = list_.neighbors();
   st.list_shift.assign(std::begin(list_shift_), std::end(list_shift_));
-  st.pair_history = pair_history_;
-  st.wall_history = wall_history_;
-  st.list_builds = list_builds_;
   st.start_time = start_time_;
   st.start_step = start_step_;
   st.step = step_;
-  st.forces_current = forces_current_;
-  st.thesis_started = thesis_started_;
-  st.max_overlap = overlaps_.max_overlap;
-  st.max_overlap_fraction = overlaps_.max_fraction;
-  st.timers = timers_;
   return st;
 }
 

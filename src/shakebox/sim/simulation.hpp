@@ -105,6 +105,10 @@ class Simulation {
 
   template <class Law>
   void run_steps(const LawTables<Law>& laws, std::int64_t steps);
+  // The members a SimulationState holds one for one, each with its field: state() copies
+  // them out and the restoring constructor moves them in, so neither can miss one.
+  template <class Self, class State, class F>
+  static void each_saved(Self& sim, State& st, F&& f);
   // Per-thread scratch on its own cache lines, so threads never share a written line;
   // kept between calls so that no step allocates.
   struct alignas(64) ThreadSlot {
