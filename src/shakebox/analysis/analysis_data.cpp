@@ -96,13 +96,7 @@ void write_analysis_data(AnalysisResults& r) {
   }
 
   if (!r.tracer.empty()) {
-    std::vector<std::vector<double>> c(8);
-    for (const TracerPoint& p : r.tracer) {
-      const double values[8] = {p.time, p.x, p.x_unwrapped, p.y, p.z, p.vx, p.vy, p.vz};
-      for (std::size_t k = 0; k < 8; ++k) c[k].push_back(values[k]);
-    }
-    io::write_csv_columns(out / "tracer.csv",
-                          {"time_s", "x_m", "x_unwrapped_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s"}, c);
+    write_tracer_csv(out / "tracer.csv", r.tracer);
     r.data_files.push_back("tracer.csv");
   }
 

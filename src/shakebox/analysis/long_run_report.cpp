@@ -167,15 +167,7 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
                   rows_csv);
     io::write_csv_columns(out_dir / "stripe_count.csv", {"time_s", "stripes"}, {time, counts});
     io::write_csv_columns(out_dir / "density_autocorrelation.csv", {"lag_s", "C"}, {lag, c});
-    std::vector<double> t, x, xu, y, z;
-    for (const auto& p : tracer) {
-      t.push_back(p.time);
-      x.push_back(p.x);
-      xu.push_back(p.x_unwrapped);
-      y.push_back(p.y);
-      z.push_back(p.z);
-    }
-    io::write_csv_columns(out_dir / "tracer.csv", {"time_s", "x_m", "x_unwrapped_m", "y_m", "z_m"}, {t, x, xu, y, z});
+    write_tracer_csv(out_dir / "tracer.csv", tracer);
   }
   SpaceTimeMap whole;
   whole.value = std::move(map);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <vector>
 
 #include "shakebox/core/box.hpp"
@@ -29,5 +30,8 @@ inline std::ptrdiff_t follow_tracer(const io::Snapshot& s, std::int64_t id, cons
   path.push_back({s.time, s.x[i], unwrapped, s.y[i], s.z[i], s.vx[i], s.vy[i], s.vz[i]});
   return static_cast<std::ptrdiff_t>(i);
 }
+
+// tracer.csv: time, x, x unwrapped, y, z and the velocity, one row per point.
+void write_tracer_csv(const std::filesystem::path& file, const std::vector<TracerPoint>& path);
 
 }  // namespace shakebox::analysis
