@@ -16,7 +16,7 @@ void run_kick_drift(benchmark::State& state, bool thesis) {
   const bench::TrayState& tray = bench::tray_state();
   core::Particles p = tray.particles;
   const std::size_t n = p.size();
-  const std::vector<double> x_ref = p.x, y_ref = p.y, z_ref = p.z;
+  const core::ParticleArray<double> x_ref = p.x, y_ref = p.y, z_ref = p.z;
   std::vector<double> law_vx(n), law_vy(n), law_vz(n);
   integrate::KickDrift kd;
   kd.kick_translation = 1.0;

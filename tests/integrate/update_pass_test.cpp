@@ -52,7 +52,7 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   kd.kick_translation = 1.0;
   kd.kick_rotation = 1.0;
   kd.clear_forces = true;
-  std::vector<double> x_ref = fused.x, y_ref = fused.y, z_ref = fused.z;
+  core::ParticleArray<double> x_ref = fused.x, y_ref = fused.y, z_ref = fused.z;
 
   contact::OverlapStats stats;
   const contact::KinematicsView k{separate.x.data(),  separate.y.data(),  separate.z.data(),
@@ -94,7 +94,7 @@ TEST(UpdatePass, DisplacementBoundsMatchOneByOneForAnySplit) {
   kd.gravity = {0.0, 0.0, -10.0};
   kd.kick_translation = 1.0;
   kd.kick_rotation = 1.0;
-  const std::vector<double> x_ref = start.x, y_ref = start.y, z_ref = start.z;
+  const core::ParticleArray<double> x_ref = start.x, y_ref = start.y, z_ref = start.z;
   const double shift[3] = {2e-5, -1e-5, -3e-5};
   for (std::size_t split : {std::size_t{0}, std::size_t{5}, std::size_t{388}, std::size_t{776}}) {
     core::Particles p = start;

@@ -223,7 +223,9 @@ TEST(VerletList, UpperAndLowerEntriesAreMirrors) {
       (first_of_pair(i, list.neighbor(e)) ? upper : lower).push_back(static_cast<std::uint32_t>(e));
     }
     ASSERT_TRUE(std::is_sorted(upper.begin(), upper.end()) && std::is_sorted(lower.begin(), lower.end()));
-    if (!upper.empty() && !lower.empty()) ASSERT_LT(upper.back(), lower.front()) << i;
+    if (!upper.empty() && !lower.empty()) {
+      ASSERT_LT(upper.back(), lower.front()) << i;
+    }
     const auto& u = list.upper().entry;
     const auto& l = list.lower().entry;
     ASSERT_EQ(std::vector<std::uint32_t>(u.begin() + static_cast<std::ptrdiff_t>(list.upper_begin(i)),

@@ -5,8 +5,8 @@
 namespace shakebox::core {
 
 namespace {
-template <class T>
-void apply_order(std::vector<T>& a, std::span<const std::size_t> order, std::vector<T>& scratch) {
+template <class Array>
+void apply_order(Array& a, std::span<const std::size_t> order, Array& scratch) {
   scratch.resize(a.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
@@ -39,7 +39,7 @@ std::size_t Particles::add_sphere(double px, double py, double pz, double r, dou
 }
 
 void Particles::permute(std::span<const std::size_t> order) {
-  std::vector<double> scratch;
+  ParticleArray<double> scratch;
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
                   &inv_mass, &inv_inertia}) {
     apply_order(*a, order, scratch);

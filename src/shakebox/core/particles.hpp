@@ -8,17 +8,19 @@
 #include <span>
 #include <vector>
 
+#include "shakebox/core/particle_array.hpp"
+
 namespace shakebox::core {
 
 struct Particles {
-  std::vector<double> x, y, z;     // position [m]
-  std::vector<double> vx, vy, vz;  // velocity [m/s]
-  std::vector<double> wx, wy, wz;  // angular velocity [rad/s]
-  std::vector<double> fx, fy, fz;  // force of the current step [N]
-  std::vector<double> tx, ty, tz;  // torque of the current step [N m]
-  std::vector<double> radius;      // [m]
-  std::vector<double> inv_mass;    // [1/kg]
-  std::vector<double> inv_inertia; // [1/(kg m^2)]
+  ParticleArray<double> x, y, z;     // position [m]
+  ParticleArray<double> vx, vy, vz;  // velocity [m/s]
+  ParticleArray<double> wx, wy, wz;  // angular velocity [rad/s]
+  ParticleArray<double> fx, fy, fz;  // force of the current step [N]
+  ParticleArray<double> tx, ty, tz;  // torque of the current step [N m]
+  ParticleArray<double> radius;      // [m]
+  ParticleArray<double> inv_mass;    // [1/kg]
+  ParticleArray<double> inv_inertia; // [1/(kg m^2)]
   std::vector<std::int64_t> id;    // stable identity; storage order changes on spatial sorts
   std::vector<std::int32_t> material;
 

@@ -14,8 +14,8 @@ constexpr char kMagic[] = "shakebox-checkpoint-1\n";
 
 class Writer {
  public:
-  template <class T>
-  void put(const std::string& name, const std::vector<T>& v) {
+  template <class T, class A>
+  void put(const std::string& name, const std::vector<T, A>& v) {
     put_bytes(name, v.data(), v.size() * sizeof(T));
   }
   template <class T>
@@ -58,8 +58,8 @@ class Reader {
       p += b;
     }
   }
-  template <class T>
-  void get(const std::string& name, std::vector<T>& v) const {
+  template <class T, class A>
+  void get(const std::string& name, std::vector<T, A>& v) const {
     const std::string& raw = field(name);
     if (raw.size() % sizeof(T) != 0) throw SnapshotError(file_, "field " + name + " has a wrong size");
     v.resize(raw.size() / sizeof(T));

@@ -201,7 +201,7 @@ void Simulation::rebuild_begin() {
   if (sorted_) {
     sort_order_ = bin_order_;
     p_.permute(sort_order_);
-    auto permute_array = [&](std::vector<double>& a) {
+    auto permute_array = [&](core::ParticleArray<double>& a) {
       if (a.empty()) return;
       permute_scratch_.resize(n);
       for (std::size_t k = 0; k < n; ++k) permute_scratch_[k] = a[sort_order_[k]];
@@ -357,6 +357,8 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   const bool thesis_first = !verlet && !thesis_started_;
   auto time_of = [&](std::int64_t s) { return start_time_ + static_cast<double>(step0 + s - start_step_) * dt; };
   PhaseTimers local;
+  PhaseTimers split;     // walls and integration on the steps timed chunk by chunk [s]
+  double unsplit = 0.0;  // the fused pass on the other steps [s]
 
 #pragma omp parallel num_threads(requested)
   {
@@ -400,6 +402,11 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
       if (s > 0) place_planes(time_of(s), first, last, slot.planes_at);
       slot.chunk_planes_at.resize(planes_.size());
       slot.moved.reset();  // the list's validity depends on where particles are now, not were
+      // A clock read costs ~30 ns on this project's VM, and a step has ~16 chunks per
+      // thread: the walls' and the update's shares are timed chunk by chunk on every
+      // kSplitSample-th step only, and the pass as a whole on the others.
+      const bool split_timing = s % kSplitSample == 0;
+      auto chunk_lap = [&](double& total) { if (split_timing) lap(total); };
       for (std::size_t c0 = first; c0 < last; c0 += kFusedChunk) {
         const std::size_t c1 = std::min(c0 + kFusedChunk, last);
         const bool floor_in_update = s > 0 && update_plane >= 0;
@@ -409,7 +416,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
           }
           if (floor_in_update) slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
           wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps);
-          lap(local.walls);
+          chunk_lap(split.walls);
         }
         if constexpr (!Law::has_history) {
           if (floor_in_update) {
@@ -423,8 +430,9 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         if (!floor_in_update) {
           integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved);
         }
-        lap(local.integration);
+        chunk_lap(split.integration);
       }
+      if (!split_timing) lap(unsplit);
       step_barrier_.wait();
       neighbor::DisplacementBounds all;
       for (int t = 0; t < team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
@@ -464,6 +472,10 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   }
   for (const auto& slot : slots_) overlaps_.merge(slot.overlaps);
   std::copy(std::begin(slots_[0].moved.shift), std::end(slots_[0].moved.shift), list_shift_);
+  const double sampled = split.walls + split.integration;
+  const double wall_share = sampled > 0.0 ? split.walls / sampled : 0.0;
+  local.walls += split.walls + wall_share * unsplit;
+  local.integration += split.integration + (1.0 - wall_share) * unsplit;
   timers_.integration += local.integration;
   timers_.neighbor += local.neighbor;
   timers_.pairs += local.pairs;
@@ -547,7 +559,7 @@ io::Snapshot Simulation::snapshot(int tray_plane) const {
     s.tray_displacement = m.displacement(s.time);
     s.tray_velocity = m.velocity(s.time);
   }
-  auto take = [&](const std::vector<double>& a, std::vector<double>& out) {
+  auto take = [&](const core::ParticleArray<double>& a, std::vector<double>& out) {
     out.resize(n);
     for (std::size_t k = 0; k < n; ++k) out[k] = a[by_id[k]];
   };

@@ -146,6 +146,7 @@ class Simulation {
   // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays (50 KB) stay
   // in the core's nearest caches between the wall loop and the update.
   static constexpr std::size_t kFusedChunk = 256;
+  static constexpr std::int64_t kSplitSample = 8;  // steps per step timed chunk by chunk
   [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;
 
   core::Particles p_;
@@ -160,7 +161,7 @@ class Simulation {
   neighbor::LinkCells cells_;
   neighbor::VerletList list_;
   std::vector<std::size_t> bin_order_, bin_start_;
-  std::vector<double> permute_scratch_;
+  core::ParticleArray<double> permute_scratch_;
   std::vector<std::size_t> sort_order_;  // new index k held old index sort_order_[k]
   bool sorted_ = false;                  // the current build sorted the particles
   neighbor::VerletList old_list_;        // the list before the build (contact history)
@@ -169,13 +170,13 @@ class Simulation {
   SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
   neighbor::PlaneCandidates plane_candidates_;
-  std::vector<double> x_ref_, y_ref_, z_ref_;
+  core::ParticleArray<double> x_ref_, y_ref_, z_ref_;
   double list_shift_[3] = {0.0, 0.0, 0.0};  // [m] the rebuild criterion's shift (DisplacementBounds)
   std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
   // One slot per list entry for laws evaluated once per pair (contact::pair_forces_once).
   std::vector<std::uint8_t> pair_flags_;
   std::vector<contact::PairShare> pair_shares_;
-  std::vector<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
+  core::ParticleArray<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
   std::int64_t list_builds_ = 0;
 
   double start_time_ = 0.0;

@@ -14,8 +14,8 @@ namespace shakebox::sim {
 
 struct SimulationState {
   core::Particles particles;
-  std::vector<double> law_vx, law_vy, law_vz;
-  std::vector<double> x_ref, y_ref, z_ref;
+  core::ParticleArray<double> law_vx, law_vy, law_vz;
+  core::ParticleArray<double> x_ref, y_ref, z_ref;
   std::vector<std::size_t> list_offsets;
   std::vector<std::size_t> list_upper_offsets;  // where each row's upper entries end (VerletList)
   std::vector<std::uint32_t> list_neighbors;
