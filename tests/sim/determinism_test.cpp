@@ -28,7 +28,10 @@ sort_every = 1
 skin = 4.0e-6
 )";
 
-io::Snapshot run(int threads, const std::string& tangential = "haff-werner") {
+// balance_every: how often the threads' blocks follow their measured times (< 0: as
+// configured); moves: how often they moved.
+io::Snapshot run(int threads, const std::string& tangential = "haff-werner", int balance_every = -1,
+                 int* moves = nullptr) {
   std::vector<std::string> overrides{"contact.tangential=" + tangential};
   if (tangential == "cundall-strack") {
     // Springs hold spheres on a gently shaken floor; shake hard enough that they slip.
@@ -38,10 +41,16 @@ io::Snapshot run(int threads, const std::string& tangential = "haff-werner") {
   }
   const auto c = io::parse_config(kTiny, "tiny", overrides);
   const auto sample = scenario::prepare_sample(c, threads);
+  auto settings = scenario::tray_settings(c, threads);
+  if (balance_every >= 0) settings.balance_every = balance_every;
   sim::Simulation sim(scenario::particles_from_snapshot(sample, c.material.density), scenario::tray_box(c),
-                      scenario::tray_planes(c), scenario::tray_contacts(c), scenario::tray_settings(c, threads));
-  EXPECT_EQ(sim.advance(1500), sim::Health::Ok);
-  EXPECT_EQ(sim.advance(1000), sim::Health::Ok);
+                      scenario::tray_planes(c), scenario::tray_contacts(c), settings);
+  std::vector<std::size_t> blocks;
+  for (int chunk = 0; chunk < 25; ++chunk) {
+    EXPECT_EQ(sim.advance(100), sim::Health::Ok);
+    if (moves != nullptr && !blocks.empty() && sim.blocks() != blocks) ++*moves;
+    blocks = sim.blocks();
+  }
   EXPECT_GT(sim.list_builds(), 2);
   return sim.snapshot();
 }
@@ -66,6 +75,15 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
   const auto one = run(1);
   expect_identical(one, run(2));
   expect_identical(one, run(3));
+}
+
+// The blocks follow the threads' measured times (sim/block_balance.hpp): three threads
+// on this project's two cores, timed every eighth step and moved every eighth, so the
+// boundaries wander with the machine's noise; the results stay those of one thread.
+TEST(Determinism, BlocksFollowingMeasuredTimesDoNotChangeABit) {
+  int moves = 0;
+  expect_identical(run(1), run(3, "haff-werner", 8, &moves));
+  EXPECT_GT(moves, 0);
 }
 
 TEST(Determinism, ContactHistorySurvivesSortsForAnyThreadCount) {

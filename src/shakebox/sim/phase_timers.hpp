@@ -30,4 +30,19 @@ class PhaseClock {
   std::chrono::steady_clock::time_point last_;
 };
 
+// A thread's time on one pass, read only when `on` (a clock read costs ~30 ns).
+class BusyClock {
+ public:
+  explicit BusyClock(bool on) : on_(on) {
+    if (on_) start_ = std::chrono::steady_clock::now();
+  }
+  void add_to(double& total) const {
+    if (on_) total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace shakebox::sim

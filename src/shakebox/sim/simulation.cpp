@@ -11,6 +11,7 @@
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/pair_kernel.hpp"
 #include "shakebox/integrate/kick_drift.hpp"
+#include "shakebox/sim/block_balance.hpp"
 
 namespace shakebox::sim {
 
@@ -162,13 +163,6 @@ SimulationState Simulation::state() const {
   st.start_step = start_step_;
   st.step = step_;
   return st;
-}
-
-std::array<std::size_t, 2> Simulation::block(int thread, int threads) const noexcept {
-  const std::size_t n = p_.size();
-  const auto t = static_cast<std::size_t>(thread);
-  const auto nt = static_cast<std::size_t>(threads);
-  return {n * t / nt, n * (t + 1) / nt};
 }
 
 contact::ForceView Simulation::force_view() noexcept {
@@ -356,16 +350,25 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   }
   const bool thesis_first = !verlet && !thesis_started_;
   auto time_of = [&](std::int64_t s) { return start_time_ + static_cast<double>(step0 + s - start_step_) * dt; };
-  PhaseTimers local;
-  PhaseTimers split;     // walls and integration on the steps timed chunk by chunk [s]
-  double unsplit = 0.0;  // the fused pass on the other steps [s]
 
 #pragma omp parallel num_threads(requested)
   {
     const int tid = omp_get_thread_num();
     const int team = omp_get_num_threads();
-    const auto [first, last] = block(tid, team);
     ThreadSlot& slot = slots_[static_cast<std::size_t>(tid)];
+    // Each thread holds the split and computes each new one from the same times.
+    const auto nt = static_cast<std::size_t>(team);
+    slot.split.resize(nt + 1);
+    slot.busy_of.resize(nt);
+    if (split_.size() == nt + 1 && split_.back() == n) std::copy(split_.begin(), split_.end(), slot.split.begin());
+    else even_blocks(slot.split, n);
+    std::size_t first = slot.split[static_cast<std::size_t>(tid)];
+    std::size_t last = slot.split[static_cast<std::size_t>(tid) + 1];
+    const bool balancing = team > 1 && settings_.balance_every > 0;
+    // Thread 0's timers live in its slot: written at every lap, they would share a cache
+    // line with what the other threads read from the calling thread's stack.
+    slot.timing = {};
+    PhaseTimers& local = slot.timing.phases;
     PhaseClock clock;
     auto lap = [&](double& total) { if (tid == 0) clock.lap(total); };
     std::copy(std::begin(list_shift_), std::end(list_shift_), slot.moved.shift);
@@ -373,9 +376,16 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     if (tid == 0) step_barrier_.reset(team);
 #pragma omp barrier
     for (std::int64_t s = 0; s < steps; ++s) {
+      // Clock reads cost ~30 ns on this project's VM, a step has ~16 chunks per thread:
+      // the walls' and the update's shares, and each thread's busy time for the
+      // balance, are timed on every kSplitSample-th step only.
+      const bool sampled = (step0 + s) % kSplitSample == 0;
+      const bool timed = balancing && sampled;
       // Forces of step s (those of step 0 are already there).
       if (s > 0) {
+        const BusyClock pair_clock(timed);
         pair_phase(laws, first, last, slot, slot.overlaps, true);
+        pair_clock.add_to(slot.busy);
         lap(local.pairs);
         // Pairs read the neighbours' positions and velocities, which the pass below moves.
         step_barrier_.wait();
@@ -402,11 +412,8 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
       if (s > 0) place_planes(time_of(s), first, last, slot.planes_at);
       slot.chunk_planes_at.resize(planes_.size());
       slot.moved.reset();  // the list's validity depends on where particles are now, not were
-      // A clock read costs ~30 ns on this project's VM, and a step has ~16 chunks per
-      // thread: the walls' and the update's shares are timed chunk by chunk on every
-      // kSplitSample-th step only, and the pass as a whole on the others.
-      const bool split_timing = s % kSplitSample == 0;
-      auto chunk_lap = [&](double& total) { if (split_timing) lap(total); };
+      auto chunk_lap = [&](double& total) { if (sampled) lap(total); };
+      const BusyClock update_clock(timed);
       for (std::size_t c0 = first; c0 < last; c0 += kFusedChunk) {
         const std::size_t c1 = std::min(c0 + kFusedChunk, last);
         const bool floor_in_update = s > 0 && update_plane >= 0;
@@ -416,7 +423,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
           }
           if (floor_in_update) slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
           wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps);
-          chunk_lap(split.walls);
+          chunk_lap(slot.timing.sampled.walls);
         }
         if constexpr (!Law::has_history) {
           if (floor_in_update) {
@@ -430,10 +437,23 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         if (!floor_in_update) {
           integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved);
         }
-        chunk_lap(split.integration);
+        chunk_lap(slot.timing.sampled.integration);
       }
-      if (!split_timing) lap(unsplit);
+      if (!sampled) lap(slot.timing.unsplit);
+      update_clock.add_to(slot.busy);
+      const bool balance_now = balancing && (step0 + s + 1) % settings_.balance_every == 0;
+      if (balance_now) {
+        // Read by the others after the barrier, written again only a window later.
+        slot.busy_published = slot.busy;
+        slot.busy = 0.0;
+      }
       step_barrier_.wait();
+      if (balance_now) {
+        for (std::size_t t = 0; t < nt; ++t) slot.busy_of[t] = slots_[t].busy_published;
+        rebalance(slot.split, slot.busy_of);
+        first = slot.split[static_cast<std::size_t>(tid)];
+        last = slot.split[static_cast<std::size_t>(tid) + 1];
+      }
       neighbor::DisplacementBounds all;
       for (int t = 0; t < team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
       // Every thread decides alike and keeps the shift for its own next pass (merge reads
@@ -471,15 +491,15 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     }
   }
   for (const auto& slot : slots_) overlaps_.merge(slot.overlaps);
+  split_ = slots_[0].split;
   std::copy(std::begin(slots_[0].moved.shift), std::end(slots_[0].moved.shift), list_shift_);
-  const double sampled = split.walls + split.integration;
-  const double wall_share = sampled > 0.0 ? split.walls / sampled : 0.0;
-  local.walls += split.walls + wall_share * unsplit;
-  local.integration += split.integration + (1.0 - wall_share) * unsplit;
-  timers_.integration += local.integration;
-  timers_.neighbor += local.neighbor;
-  timers_.pairs += local.pairs;
-  timers_.walls += local.walls;
+  const StepTiming& timing = slots_[0].timing;
+  const double sampled = timing.sampled.walls + timing.sampled.integration;
+  const double wall_share = sampled > 0.0 ? timing.sampled.walls / sampled : 0.0;
+  timers_.integration += timing.phases.integration + timing.sampled.integration + (1.0 - wall_share) * timing.unsplit;
+  timers_.walls += timing.phases.walls + timing.sampled.walls + wall_share * timing.unsplit;
+  timers_.neighbor += timing.phases.neighbor;
+  timers_.pairs += timing.phases.pairs;
   step_ += steps;
   if (!verlet) thesis_started_ = true;
 }

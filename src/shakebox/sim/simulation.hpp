@@ -37,6 +37,9 @@ struct Settings {
   int sort_every = 20;                      // spatial sort every n-th list build (0: never)
   double max_overlap_fraction = 0.2;        // stop when an overlap exceeds this share of R
   int threads = 1;
+  // With several threads the blocks follow the threads' measured times every this many
+  // steps (sim/block_balance.hpp; 0: equal blocks). Results do not depend on it.
+  int balance_every = 64;
 };
 
 // Materials and laws: particle materials index the pair table, wall materials the
@@ -84,6 +87,9 @@ class Simulation {
   [[nodiscard]] const std::string& health_message() const noexcept { return health_message_; }
   [[nodiscard]] std::int64_t list_builds() const noexcept { return list_builds_; }
   [[nodiscard]] std::size_t list_entries() const noexcept { return list_.entries(); }
+  // The threads' blocks of particles as the last advance left them: boundaries from 0 to
+  // the particle count (empty before the first).
+  [[nodiscard]] const std::vector<std::size_t>& blocks() const noexcept { return split_; }
 
   [[nodiscard]] Energies energies() const;
   // The state in id order, with the tray displacement of plane `tray_plane` (if any).
@@ -109,6 +115,12 @@ class Simulation {
   // them out and the restoring constructor moves them in, so neither can miss one.
   template <class Self, class State, class F>
   static void each_saved(Self& sim, State& st, F&& f);
+  // Thread 0's phase times in one call of run_steps.
+  struct StepTiming {
+    PhaseTimers phases;
+    PhaseTimers sampled;   // walls and integration on the steps timed chunk by chunk [s]
+    double unsplit = 0.0;  // the fused pass on the other steps [s]
+  };
   // Per-thread scratch on its own cache lines, so threads never share a written line;
   // kept between calls so that no step allocates.
   struct alignas(64) ThreadSlot {
@@ -118,6 +130,11 @@ class Simulation {
     contact::PairScratch pairs;           // pair kernel scratch (laws without)
     neighbor::VerletRows rows;            // this block's rows of a list build
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
+    std::vector<std::size_t> split;  // this thread's copy of the blocks' boundaries
+    std::vector<double> busy_of;     // every thread's busy_published, read after a window
+    double busy = 0.0;               // [s] this window's pair and update passes, sampled steps
+    double busy_published = 0.0;     // [s] the last window's
+    StepTiming timing;
   };
 
   template <class Law>
@@ -147,7 +164,6 @@ class Simulation {
   // in the core's nearest caches between the wall loop and the update.
   static constexpr std::size_t kFusedChunk = 256;
   static constexpr std::int64_t kSplitSample = 8;  // steps per step timed chunk by chunk
-  [[nodiscard]] std::array<std::size_t, 2> block(int thread, int threads) const noexcept;
 
   core::Particles p_;
   core::Box box_;
@@ -167,6 +183,7 @@ class Simulation {
   neighbor::VerletList old_list_;        // the list before the build (contact history)
   std::vector<contact::TangentialCundallStrack::State> new_history_;
   std::vector<ThreadSlot> slots_;
+  std::vector<std::size_t> split_;  // the blocks' boundaries the last call ended with
   SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
   neighbor::PlaneCandidates plane_candidates_;
