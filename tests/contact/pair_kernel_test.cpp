@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -131,4 +132,47 @@ TEST(PairForcesOnce, AnySplitIntoBlocksGivesTheSameBits) {
   EXPECT_EQ(whole.tx, split.tx);
   EXPECT_EQ(whole.ty, split.ty);
   EXPECT_EQ(whole.tz, split.tz);
+}
+
+// The update pass's way (sim/simulation.cpp): the block's shares first, then summed
+// chunk by chunk into each chunk's own small buffer (ForceView::base) just before its
+// update. The same sums in the same order: the whole-block forces, bit for bit.
+TEST(PairForcesOnce, SharesSummedChunkByChunkIntoOwnBuffersGiveTheSameBits) {
+  const Packing p = crowded(400, 17);
+  const std::size_t n = p.x.size();
+  const Forces whole = once_in_blocks(p, {0, n});
+  const Law law = reference_law();
+  std::vector<std::uint8_t> flags(p.list.entries());
+  std::vector<contact::PairShare> shares(p.list.entries());
+  const std::vector<std::size_t> blocks{0, 150, n};  // two threads' blocks
+  Forces chunked(n);
+  for (std::size_t b = 0; b + 1 < blocks.size(); ++b) {
+    contact::PairScratch scratch;
+    contact::OverlapStats stats;
+    contact::pair_shares_once(&law, 1, p.view(), p.box, p.list, 1e-6, blocks[b], blocks[b + 1], flags.data(),
+                              shares.data(), scratch, stats);
+    ASSERT_GT(scratch.upper_count + scratch.lower_count, 0u);
+    constexpr std::size_t kChunk = 32;
+    for (std::size_t c0 = blocks[b]; c0 < blocks[b + 1]; c0 += kChunk) {
+      const std::size_t c1 = std::min(c0 + kChunk, blocks[b + 1]);
+      Forces buffer(kChunk);
+      contact::ForceView out = buffer.view();
+      out.base = c0;
+      contact::add_pair_shares(p.list, shares.data(), scratch, c0, c1, out);
+      for (std::size_t i = c0; i < c1; ++i) {
+        chunked.fx[i] = buffer.fx[i - c0];
+        chunked.fy[i] = buffer.fy[i - c0];
+        chunked.fz[i] = buffer.fz[i - c0];
+        chunked.tx[i] = buffer.tx[i - c0];
+        chunked.ty[i] = buffer.ty[i - c0];
+        chunked.tz[i] = buffer.tz[i - c0];
+      }
+    }
+  }
+  EXPECT_EQ(whole.fx, chunked.fx);
+  EXPECT_EQ(whole.fy, chunked.fy);
+  EXPECT_EQ(whole.fz, chunked.fz);
+  EXPECT_EQ(whole.tx, chunked.tx);
+  EXPECT_EQ(whole.ty, chunked.ty);
+  EXPECT_EQ(whole.tz, chunked.tz);
 }

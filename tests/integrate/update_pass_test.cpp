@@ -115,3 +115,48 @@ TEST(UpdatePass, DisplacementBoundsMatchOneByOneForAnySplit) {
     }
   }
 }
+
+// The pass reading a chunk's forces from a buffer of its own (KickDrift::forces, slot
+// i - base) moves the spheres as from the particles' arrays, and clears what it read.
+TEST(UpdatePass, ForcesFromAChunkBufferMatchTheParticlesArrays) {
+  const std::size_t n = 777, c0 = 300, c1 = 555;
+  core::Particles from_arrays = spheres_on_floor(n, 5);
+  core::Rng rng(6);
+  for (std::size_t i = 0; i < n; ++i) {
+    from_arrays.fx[i] = rng.uniform(-1e-4, 1e-4);
+    from_arrays.fz[i] = rng.uniform(0.0, 2e-4);
+    from_arrays.ty[i] = rng.uniform(-1e-8, 1e-8);
+  }
+  core::Particles from_buffer = from_arrays;
+  std::vector<double> buffer(6 * (c1 - c0));
+  double* f = buffer.data();
+  const std::size_t m = c1 - c0;
+  for (std::size_t i = c0; i < c1; ++i) {
+    f[i - c0] = from_buffer.fx[i];
+    f[m + i - c0] = from_buffer.fy[i];
+    f[2 * m + i - c0] = from_buffer.fz[i];
+    f[3 * m + i - c0] = from_buffer.tx[i];
+    f[4 * m + i - c0] = from_buffer.ty[i];
+    f[5 * m + i - c0] = from_buffer.tz[i];
+  }
+  core::Box box;
+  integrate::KickDrift kd;
+  kd.timestep = 8e-6;
+  kd.gravity = {0.0, 0.0, -10.0};
+  kd.kick_translation = 1.0;
+  kd.kick_rotation = 1.0;
+  kd.clear_forces = true;
+  const core::ParticleArray<double> x_ref = from_arrays.x, y_ref = from_arrays.y, z_ref = from_arrays.z;
+  neighbor::DisplacementBounds a, b;
+  integrate::kick_drift(from_arrays, kd, c0, c1, box, x_ref.data(), y_ref.data(), z_ref.data(), a);
+  kd.forces = {f, f + m, f + 2 * m, f + 3 * m, f + 4 * m, f + 5 * m, c0};
+  integrate::kick_drift(from_buffer, kd, c0, c1, box, x_ref.data(), y_ref.data(), z_ref.data(), b);
+  EXPECT_EQ(from_arrays.x, from_buffer.x);
+  EXPECT_EQ(from_arrays.z, from_buffer.z);
+  EXPECT_EQ(from_arrays.vx, from_buffer.vx);
+  EXPECT_EQ(from_arrays.vz, from_buffer.vz);
+  EXPECT_EQ(from_arrays.wy, from_buffer.wy);
+  EXPECT_NE(from_arrays.vx, spheres_on_floor(n, 5).vx);  // the forces did act
+  EXPECT_TRUE(std::all_of(buffer.begin(), buffer.end(), [](double v) { return v == 0.0; }));
+  EXPECT_EQ(a.reach_squared, b.reach_squared);
+}

@@ -20,14 +20,17 @@ struct KinematicsView {
 struct ForceView {
   double *fx, *fy, *fz;
   double *tx, *ty, *tz;
+  // Particle i's slot is [i - base]: a chunk's own buffer holds particles base, base + 1, ...
+  std::size_t base = 0;
   // Adds a contact's force and torque to particle i's.
   void add(std::size_t i, const core::Vec3& force, const core::Vec3& torque) const noexcept {
-    fx[i] += force.x;
-    fy[i] += force.y;
-    fz[i] += force.z;
-    tx[i] += torque.x;
-    ty[i] += torque.y;
-    tz[i] += torque.z;
+    const std::size_t k = i - base;
+    fx[k] += force.x;
+    fy[k] += force.y;
+    fz[k] += force.z;
+    tx[k] += torque.x;
+    ty[k] += torque.y;
+    tz[k] += torque.z;
   }
 };
 

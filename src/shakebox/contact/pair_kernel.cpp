@@ -1,5 +1,7 @@
 #include "shakebox/contact/pair_kernel.hpp"
 
+#include <algorithm>
+
 namespace shakebox::contact {
 
 namespace {
@@ -93,6 +95,24 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
     }
     return count;
   });
+}
+
+void add_pair_shares(const neighbor::VerletList& list, const PairShare* shares, const PairScratch& scratch,
+                     std::size_t first, std::size_t last, const ForceView& out) noexcept {
+  // Touching entries are listed in row order, so the range's are one run of each list.
+  auto add = [&](const neighbor::ListHalf& half, const std::uint32_t* touching, std::size_t count,
+                 std::size_t p0, std::size_t p1) {
+    const std::uint32_t* begin = std::lower_bound(touching, touching + count, p0);
+    const std::uint32_t* end = std::lower_bound(begin, touching + count, p1);
+    for (const std::uint32_t* at = begin; at != end; ++at) {
+      const PairShare& share = shares[half.entry[*at]];
+      out.add(half.owner[*at], share.force, share.torque);
+    }
+  };
+  add(list.upper(), scratch.upper_touching.data(), scratch.upper_count, list.upper_begin(first),
+      list.upper_begin(last));
+  add(list.lower(), scratch.lower_touching.data(), scratch.lower_count, list.lower_begin(first),
+      list.lower_begin(last));
 }
 
 }  // namespace shakebox::contact

@@ -113,17 +113,20 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
   }
 }
 
-// The same for laws without history, each pair evaluated once. flags has one slot per
+// The same for laws without history, each pair evaluated once, in two parts: the
+// shares of the block's pairs, then their sums onto the forces of any range of the
+// block's particles (the whole block, or chunk by chunk in the update pass, each
+// chunk's forces then staying in the core's nearest cache). flags has one slot per
 // upper entry, shares one per list entry; both are shared by the threads, each writing
 // only its own rows' slots. Sphere i sums its upper entries' shares, then its lower
 // entries', in row order: the same order whatever the blocks, and every share comes
 // from the one evaluation loop below, so the sums are bit-identical for any thread count.
 template <class Law>
-void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
+void pair_shares_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
                       std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
-                      PairScratch& scratch, const ForceView& out, OverlapStats& stats, bool accumulate) {
-  if (!accumulate) clear_forces(out, first, last);
+                      PairScratch& scratch, OverlapStats& stats) {
+  scratch.upper_count = scratch.lower_count = 0;
   if (first >= last) return;
   const std::size_t u0 = list.upper_begin(first), u1 = list.upper_begin(last);
   const std::size_t l0 = list.lower_begin(first), l1 = list.lower_begin(last);
@@ -133,6 +136,8 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
       touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
   const std::size_t nl =
       touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, scratch.lower_touching.data());
+  scratch.upper_count = nu;
+  scratch.lower_count = nl;
   // The pairs to evaluate, each from its upper entry, with where its two shares go:
   // the block's touching upper entries (j's share to the mirror, if j is in the block),
   // and for each touching lower entry whose partner is outside the block, that partner's
@@ -163,16 +168,21 @@ void pair_forces_once(const Law* laws, std::size_t material_count, const Kinemat
     if (pair.share_j != PairScratch::kNone) shares[pair.share_j] = {-f.force, f.torque_j};
     stats.include(g.overlap, k.radius[i] < k.radius[j] ? k.radius[i] : k.radius[j]);
   }
-  auto add = [&](const neighbor::ListHalf& half, const std::uint32_t* touching, std::size_t count) {
-    for (std::size_t c = 0; c < count; ++c) {
-      const std::uint32_t at = touching[c];
-      const std::size_t i = half.owner[at];
-      const PairShare& s = shares[half.entry[at]];
-      out.add(i, s.force, s.torque);
-    }
-  };
-  add(upper, scratch.upper_touching.data(), nu);
-  add(lower, scratch.lower_touching.data(), nl);
+}
+
+// Adds the shares pair_shares_once found to the forces of particles [first, last), a
+// range of its block.
+void add_pair_shares(const neighbor::VerletList& list, const PairShare* shares, const PairScratch& scratch,
+                     std::size_t first, std::size_t last, const ForceView& out) noexcept;
+
+template <class Law>
+void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
+                      const core::Box& box, const neighbor::VerletList& list, double timestep,
+                      std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
+                      PairScratch& scratch, const ForceView& out, OverlapStats& stats, bool accumulate) {
+  if (!accumulate) clear_forces(out, first, last);
+  pair_shares_once(laws, material_count, k, box, list, timestep, first, last, flags, shares, scratch, stats);
+  if (first < last) add_pair_shares(list, shares, scratch, first, last, out);
 }
 
 }  // namespace shakebox::contact

@@ -23,6 +23,7 @@ struct PairScratch {
     std::uint32_t share_j;  // where the lower sphere's share goes, or kNone
   };
   std::vector<std::uint32_t> upper_touching, lower_touching;
+  std::size_t upper_count = 0, lower_count = 0;  // how many of each the last pass found
   std::vector<Evaluated> evaluated;
 };
 

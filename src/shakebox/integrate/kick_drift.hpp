@@ -5,6 +5,7 @@
 
 #include <cstddef>
 
+#include "shakebox/contact/kinematics_view.hpp"
 #include "shakebox/core/box.hpp"
 #include "shakebox/core/particles.hpp"
 #include "shakebox/core/vec3.hpp"
@@ -26,6 +27,9 @@ struct KickDrift {
   // Zero forces and torques once used, in the same pass: the next contact pass then adds
   // onto them, and no separate clearing pass streams six arrays again.
   bool clear_forces = false;
+  // Where the forces are, if not in the particles' arrays: a chunk's own buffer, filled
+  // just before, which the pass reads from the core's nearest cache (slot i - base).
+  contact::ForceView forces{nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0};
 };
 
 void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::size_t last,
@@ -44,12 +48,16 @@ void kick_drift(core::Particles& p, const KickDrift& k, std::size_t first, std::
     pb.len[a] = box.periodic[a] ? box.length[a] : 0.0;
     pb.inv[a] = box.periodic[a] ? 1.0 / box.length[a] : 0.0;
   }
+  const contact::ForceView f = k.forces.fx != nullptr
+                                   ? k.forces
+                                   : contact::ForceView{p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(),
+                                                        p.ty.data(), p.tz.data(), 0};
   auto pass = [&](auto update) {
     update(p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(), p.wx.data(),
-           p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(),
-           p.tz.data(), k.law_vx, k.law_vy, k.law_vz, p.inv_mass.data(), p.inv_inertia.data(),
-           p.radius.data(), x_ref, y_ref, z_ref, dt, k.kick_translation * dt, k.kick_rotation * dt,
-           k.gravity.x, k.gravity.y, k.gravity.z, k.confine_to_floor, pb, local, first, last, moved);
+           p.wy.data(), p.wz.data(), f.fx, f.fy, f.fz, f.tx, f.ty, f.tz, k.law_vx, k.law_vy, k.law_vz,
+           p.inv_mass.data(), p.inv_inertia.data(), p.radius.data(), x_ref, y_ref, z_ref, dt,
+           k.kick_translation * dt, k.kick_rotation * dt, k.gravity.x, k.gravity.y, k.gravity.z,
+           k.confine_to_floor, pb, local, first, last, f.base, moved);
   };
   const bool law_velocity = k.law_vx != nullptr;
   if (law_velocity && k.clear_forces) pass(update_block<true, true, LocalForce>);

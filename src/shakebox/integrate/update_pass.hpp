@@ -48,7 +48,7 @@ template <bool kLawVelocity, bool kClearForces, class LocalForce>
     const double* __restrict r, const double* __restrict x_ref, const double* __restrict y_ref,
     const double* __restrict z_ref, double dt, double kt, double kr, double gx, double gy, double gz, bool confine,
     const PeriodicLengths pb, const LocalForce local, std::size_t first, std::size_t last,
-    neighbor::DisplacementBounds& moved) noexcept {
+    std::size_t force_base, neighbor::DisplacementBounds& moved) noexcept {
   const double z_cap = confine ? 0.0 : 1e300;  // eq. 3.28 as min(z, R + z_cap)
   double lo0 = moved.lo[0], lo1 = moved.lo[1], lo2 = moved.lo[2];
   double hi0 = moved.hi[0], hi1 = moved.hi[1], hi2 = moved.hi[2];
@@ -57,8 +57,9 @@ template <bool kLawVelocity, bool kClearForces, class LocalForce>
   const double h = 0.5 * dt;
 #pragma omp simd reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2, reach2)
   for (std::size_t i = first; i < last; ++i) {
-    double fxi = fx[i], fyi = fy[i], fzi = fz[i];
-    double txi = tx[i], tyi = ty[i], tzi = tz[i];
+    const std::size_t f = i - force_base;
+    double fxi = fx[f], fyi = fy[f], fzi = fz[f];
+    double txi = tx[f], tyi = ty[f], tzi = tz[f];
     if constexpr (LocalForce::kActive) {
       const auto c =
           kLawVelocity ? local(x[i], y[i], z[i], law_vx[i], law_vy[i], law_vz[i], wx[i], wy[i], wz[i], r[i])
@@ -81,11 +82,11 @@ template <bool kLawVelocity, bool kClearForces, class LocalForce>
       law_vz[i] = vzn + h * (fzi * im[i] + gz);
     }
     if constexpr (kClearForces) {
-      fx[i] = 0.0; fy[i] = 0.0; fz[i] = 0.0;
-      tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
+      fx[f] = 0.0; fy[f] = 0.0; fz[f] = 0.0;
+      tx[f] = 0.0; ty[f] = 0.0; tz[f] = 0.0;
     } else if constexpr (LocalForce::kActive) {
-      fx[i] = fxi; fy[i] = fyi; fz[i] = fzi;
-      tx[i] = txi; ty[i] = tyi; tz[i] = tzi;
+      fx[f] = fxi; fy[f] = fyi; fz[f] = fzi;
+      tx[f] = txi; ty[f] = tyi; tz[f] = tzi;
     }
     double xn = x[i] + dt * vxn;
     double yn = y[i] + dt * vyn;

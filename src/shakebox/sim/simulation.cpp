@@ -279,7 +279,15 @@ void Simulation::rebuild_end() {
 
 template <class Law>
 void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
-                            contact::OverlapStats& stats, bool accumulate) {
+                            contact::OverlapStats& stats, bool accumulate, bool shares_only) {
+  if constexpr (!Law::has_history) {
+    if (shares_only) {
+      contact::pair_shares_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
+                                settings_.timestep, first, last, pair_flags_.data(), pair_shares_.data(), slot.pairs,
+                                stats);
+      return;
+    }
+  }
   if constexpr (Law::has_history) {
     contact::pair_forces(laws.pair.data(), particle_material_count_, law_view(), box_, list_, pair_history_.data(),
                          settings_.timestep, first, last, slot.touching, force_view(), stats, accumulate);
@@ -292,12 +300,13 @@ void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::
 
 template <class Law>
 void Simulation::wall_phase(const LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
-                            std::size_t first, std::size_t last, contact::OverlapStats& stats) {
+                            std::size_t first, std::size_t last, contact::OverlapStats& stats,
+                            const contact::ForceView& out) {
   typename Law::State* history = nullptr;
   if constexpr (Law::has_history) history = wall_history_.data();
   boundary::wall_forces(laws.wall.data(), particle_material_count_, wall_material_count_,
                         planes_.data(), at.data(), planes_.size(), law_view(), history, p_.size(),
-                        settings_.timestep, first, last, force_view(), stats);
+                        settings_.timestep, first, last, out, stats);
 }
 
 void Simulation::place_planes(double t, std::size_t first, std::size_t last,
@@ -334,7 +343,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     pair_phase(laws, 0, n, slots_[0], overlaps_);
     clock.lap(timers_.pairs);
     place_planes(time(), 0, n, slots_[0].planes_at);
-    wall_phase(laws, slots_[0].planes_at, 0, n, overlaps_);
+    wall_phase(laws, slots_[0].planes_at, 0, n, overlaps_, force_view());
     clock.lap(timers_.walls);
     forces_current_ = true;
   }
@@ -382,9 +391,12 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
       const bool sampled = (step0 + s) % kSplitSample == 0;
       const bool timed = balancing && sampled;
       // Forces of step s (those of step 0 are already there).
+      // Laws without history: the pass leaves each pair's shares, and each chunk below
+      // sums its particles' into a buffer of its own (ThreadSlot::chunk_forces).
+      const bool chunk_forces = s > 0 && !Law::has_history;
       if (s > 0) {
         const BusyClock pair_clock(timed);
-        pair_phase(laws, first, last, slot, slot.overlaps, true);
+        pair_phase(laws, first, last, slot, slot.overlaps, true, chunk_forces);
         pair_clock.add_to(slot.busy);
         lap(local.pairs);
         // Pairs read the neighbours' positions and velocities, which the pass below moves.
@@ -422,7 +434,11 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
             slot.chunk_planes_at[w] = boundary::restricted(slot.planes_at[w], c0, c1);
           }
           if (floor_in_update) slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
-          wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps);
+          if (chunk_forces) {
+            kd.forces = slot.chunk_force_view(c0);
+            contact::add_pair_shares(list_, pair_shares_.data(), slot.pairs, c0, c1, kd.forces);
+          }
+          wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps, chunk_forces ? kd.forces : force_view());
           chunk_lap(slot.timing.sampled.walls);
         }
         if constexpr (!Law::has_history) {
@@ -483,7 +499,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
     pair_phase(laws, first, last, slot, slot.overlaps, true);
     lap(local.pairs);
     place_planes(time_of(steps), first, last, slot.planes_at);
-    wall_phase(laws, slot.planes_at, first, last, slot.overlaps);
+    wall_phase(laws, slot.planes_at, first, last, slot.overlaps, force_view());
     lap(local.walls);
     if (verlet) {
       step_barrier_.wait();

@@ -115,6 +115,9 @@ class Simulation {
   // them out and the restoring constructor moves them in, so neither can miss one.
   template <class Self, class State, class F>
   static void each_saved(Self& sim, State& st, F&& f);
+  // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays (50 KB) stay
+  // in the core's nearest caches between the wall loop and the update.
+  static constexpr std::size_t kFusedChunk = 256;
   // Thread 0's phase times in one call of run_steps.
   struct StepTiming {
     PhaseTimers phases;
@@ -135,14 +138,28 @@ class Simulation {
     double busy = 0.0;               // [s] this window's pair and update passes, sampled steps
     double busy_published = 0.0;     // [s] the last window's
     StepTiming timing;
+    // A chunk's forces and torques (six arrays of kFusedChunk): summed from the pairs'
+    // shares and the side walls just before its update pass, which reads them from the
+    // core's nearest cache; the particles' own arrays would be written and read back
+    // from memory every step (a quarter of the update pass's traffic).
+    // Zero between chunks: the update pass clears what it used.
+    std::vector<double> chunk_forces;
+    contact::ForceView chunk_force_view(std::size_t c0) {
+      chunk_forces.resize(6 * kFusedChunk, 0.0);
+      double* f = chunk_forces.data();
+      return {f, f + kFusedChunk, f + 2 * kFusedChunk, f + 3 * kFusedChunk, f + 4 * kFusedChunk,
+              f + 5 * kFusedChunk, c0};
+    }
   };
 
   template <class Law>
+  // shares_only (laws without history): the pairs' shares, summed later chunk by chunk.
   void pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
-                  contact::OverlapStats& stats, bool accumulate = false);
+                  contact::OverlapStats& stats, bool accumulate = false, bool shares_only = false);
   template <class Law>
   void wall_phase(const LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
-                  std::size_t first, std::size_t last, contact::OverlapStats& stats);
+                  std::size_t first, std::size_t last, contact::OverlapStats& stats,
+                  const contact::ForceView& out);
   // The planes at time t and their candidates among particles [first, last).
   void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
   void track_planes();
@@ -160,9 +177,6 @@ class Simulation {
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
   [[nodiscard]] contact::ForceView force_view() noexcept;
-  // Particles per chunk of the fused wall-kick-drift pass: its ~25 arrays (50 KB) stay
-  // in the core's nearest caches between the wall loop and the update.
-  static constexpr std::size_t kFusedChunk = 256;
   static constexpr std::int64_t kSplitSample = 8;  // steps per step timed chunk by chunk
 
   core::Particles p_;
