@@ -21,52 +21,41 @@ LinkCells::LinkCells(const core::Box& box, double min_cell_size) : box_(box) {
     inv_size_[a] = 1.0 / size;
     dedupe_ = dedupe_ || (box.periodic[a] && n < 3);
   }
+  std::stable_sort(fastest_first_.begin(), fastest_first_.end(),
+                   [&](std::size_t a, std::size_t b) { return counts_[a] < counts_[b]; });
+  std::size_t stride = 1;
+  for (std::size_t a : fastest_first_) {
+    stride_[a] = stride;
+    stride *= counts_[a];
+  }
 }
 
 std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) const noexcept {
-  const std::size_t cx = cell % counts_[0];
-  const std::size_t cy = cell / counts_[0] % counts_[1];
-  if (counts_[2] == 1 && !box_.periodic[2] && !dedupe_) {
-    // The usual grid, one layer high: the 3 x 3 cells around, in the order of the general
-    // loop below (y outer, x inner).
-    const std::size_t nx = counts_[0], ny = counts_[1];
-    std::size_t xs[3], count_x = 0, count = 0;
-    for (int dx = -1; dx <= 1; ++dx) {
-      const long v = static_cast<long>(cx) + dx;
-      if (v >= 0 && v < static_cast<long>(nx)) xs[count_x++] = static_cast<std::size_t>(v);
-      else if (box_.periodic[0]) xs[count_x++] = static_cast<std::size_t>((v + static_cast<long>(nx)) % static_cast<long>(nx));
-    }
-    for (int dy = -1; dy <= 1; ++dy) {
-      long v = static_cast<long>(cy) + dy;
-      if (v < 0 || v >= static_cast<long>(ny)) {
-        if (!box_.periodic[1]) continue;
-        v = (v + static_cast<long>(ny)) % static_cast<long>(ny);
+  std::size_t c[3];
+  const std::size_t f = fastest_first_[0], m = fastest_first_[1], s = fastest_first_[2];
+  const std::size_t rest = cell / counts_[f];
+  c[f] = cell % counts_[f];
+  c[m] = rest % counts_[m];
+  c[s] = rest / counts_[m];
+  // Each axis' neighbouring indices (periodic images wrapped, closed edges dropped),
+  // then every combination: z outer, y, x inner.
+  std::size_t along[3][3], count_along[3] = {0, 0, 0};
+  for (std::size_t a = 0; a < 3; ++a) {
+    const long n = static_cast<long>(counts_[a]);
+    for (int d = -1; d <= 1; ++d) {
+      long v = static_cast<long>(c[a]) + d;
+      if (v < 0 || v >= n) {
+        if (!box_.periodic[a]) continue;
+        v = (v + n) % n;
       }
-      for (std::size_t k = 0; k < count_x; ++k) {
-        out[count++] = static_cast<std::uint32_t>(static_cast<std::size_t>(v) * nx + xs[k]);
-      }
+      along[a][count_along[a]++] = static_cast<std::size_t>(v) * stride_[a];
     }
-    return count;
   }
-  const std::size_t cz = cell / (counts_[0] * counts_[1]);
-  const std::size_t c[3] = {cx, cy, cz};
   std::size_t count = 0;
-  for (int dz = -1; dz <= 1; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int d[3] = {dx, dy, dz};
-        std::size_t o[3] = {};
-        bool inside = true;
-        for (int a = 0; a < 3 && inside; ++a) {
-          long v = static_cast<long>(c[a]) + d[a];
-          const long n = static_cast<long>(counts_[a]);
-          if (v < 0 || v >= n) {
-            if (!box_.periodic[a]) inside = false;
-            v = (v + n) % n;
-          }
-          o[a] = static_cast<std::size_t>(v);
-        }
-        if (inside) out[count++] = static_cast<std::uint32_t>((o[2] * counts_[1] + o[1]) * counts_[0] + o[0]);
+  for (std::size_t kz = 0; kz < count_along[2]; ++kz) {
+    for (std::size_t ky = 0; ky < count_along[1]; ++ky) {
+      for (std::size_t kx = 0; kx < count_along[0]; ++kx) {
+        out[count++] = static_cast<std::uint32_t>(along[2][kz] + along[1][ky] + along[0][kx]);
       }
     }
   }
@@ -84,7 +73,7 @@ std::size_t LinkCells::axis_index(double c, int axis) const noexcept {
 }
 
 std::size_t LinkCells::cell_of(double x, double y, double z) const noexcept {
-  return (axis_index(z, 2) * counts_[1] + axis_index(y, 1)) * counts_[0] + axis_index(x, 0);
+  return axis_index(x, 0) * stride_[0] + axis_index(y, 1) * stride_[1] + axis_index(z, 2) * stride_[2];
 }
 
 void LinkCells::bin(const double* x, const double* y, const double* z, std::size_t n,

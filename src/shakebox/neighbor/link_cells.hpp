@@ -40,6 +40,12 @@ class LinkCells {
   [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;
   core::Box box_;
   std::array<std::size_t, 3> counts_{};
+  // Cell index = sum of axis index x stride, the axis with the fewest cells running
+  // fastest: across a long narrow tray (160 x 8 cells) a cell's neighbours lie a few
+  // cells away in index, not a whole row of 160, so a spatial sort puts spheres in
+  // contact close together in memory, and the threads' blocks meet along the short side.
+  std::array<std::size_t, 3> stride_{};
+  std::array<std::size_t, 3> fastest_first_{0, 1, 2};  // the axes in that order
   std::array<double, 3> inv_size_{};
   bool dedupe_ = false;  // fewer than three cells along a periodic axis: neighbour cells recur
   std::vector<std::size_t> cell_scratch_, fill_scratch_;  // reused: no allocation per build
