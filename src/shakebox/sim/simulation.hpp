@@ -141,8 +141,8 @@ class Simulation {
     // A chunk's forces and torques (six arrays of kFusedChunk): summed from the pairs'
     // shares and the side walls just before its update pass, which reads them from the
     // core's nearest cache; the particles' own arrays would be written and read back
-    // from memory every step (a quarter of the update pass's traffic).
-    // Zero between chunks: the update pass clears what it used.
+    // from memory every step (a quarter of the update pass's traffic). Zero between
+    // chunks: the update pass clears what it used.
     std::vector<double> chunk_forces;
     contact::ForceView chunk_force_view(std::size_t c0) {
       chunk_forces.resize(6 * kFusedChunk, 0.0);
@@ -152,8 +152,8 @@ class Simulation {
     }
   };
 
-  template <class Law>
   // shares_only (laws without history): the pairs' shares, summed later chunk by chunk.
+  template <class Law>
   void pair_phase(const LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
                   contact::OverlapStats& stats, bool accumulate = false, bool shares_only = false);
   template <class Law>
@@ -177,7 +177,7 @@ class Simulation {
   Health check_health();
   [[nodiscard]] contact::KinematicsView law_view() const noexcept;
   [[nodiscard]] contact::ForceView force_view() noexcept;
-  static constexpr std::int64_t kSplitSample = 8;  // steps per step timed chunk by chunk
+  static constexpr std::int64_t kSplitSample = 8;  // one step in this many is timed chunk by chunk
 
   core::Particles p_;
   core::Box box_;
