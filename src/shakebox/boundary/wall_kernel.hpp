@@ -41,6 +41,16 @@ struct PlaneAt {
   return at;
 }
 
+// chunk, a copy of block narrowed to the previous chunk, narrowed in place to the next
+// one, which ends at particle last: its candidates start where the previous chunk's
+// ended. In place, since a fresh PlaneAt per chunk and plane, written and read back
+// as a whole, stalled store-to-load forwarding (3 % of a step on the first shaken steps).
+inline void advance_chunk(PlaneAt& chunk, const PlaneAt& block, std::size_t last) noexcept {
+  if (block.candidates == nullptr) return;
+  chunk.candidates = chunk.candidates_end;
+  chunk.candidates_end = std::lower_bound(chunk.candidates, block.candidates_end, last);
+}
+
 // Whether wall_forces evaluates the plane for every particle without a branch.
 [[nodiscard]] inline bool takes_dense_loop(const Plane& plane, bool law_has_history,
                                            std::size_t particle_material_count) noexcept {

@@ -422,18 +422,28 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
       // data is read once from the cache nearest the core. The floor (the first dense
       // plane) is evaluated inside the update pass, where its force is used at once.
       if (s > 0) place_planes(time_of(s), first, last, slot.planes_at);
-      slot.chunk_planes_at.resize(planes_.size());
+      // Each chunk's planes: the block's, with candidates narrowed chunk by chunk.
+      slot.chunk_planes_at = slot.planes_at;
+      for (auto& at : slot.chunk_planes_at) at.candidates_end = at.candidates;
+      if (s > 0 && update_plane >= 0) {
+        slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
+      }
       slot.moved.reset();  // the list's validity depends on where particles are now, not were
       auto chunk_lap = [&](double& total) { if (sampled) lap(total); };
+      const bool floor_in_update = s > 0 && update_plane >= 0;
+      boundary::DenseWallContact<Law> floor{};
+      if (floor_in_update) {
+        const auto up = static_cast<std::size_t>(update_plane);
+        floor = boundary::dense_wall_contact(laws.wall[static_cast<std::size_t>(planes_[up].material)], planes_[up],
+                                             slot.planes_at[up], dt);
+      }
       const BusyClock update_clock(timed);
       for (std::size_t c0 = first; c0 < last; c0 += kFusedChunk) {
         const std::size_t c1 = std::min(c0 + kFusedChunk, last);
-        const bool floor_in_update = s > 0 && update_plane >= 0;
         if (s > 0) {
           for (std::size_t w = 0; w < planes_.size(); ++w) {
-            slot.chunk_planes_at[w] = boundary::restricted(slot.planes_at[w], c0, c1);
+            boundary::advance_chunk(slot.chunk_planes_at[w], slot.planes_at[w], c1);
           }
-          if (floor_in_update) slot.chunk_planes_at[static_cast<std::size_t>(update_plane)].forces_in_update_pass = true;
           if (chunk_forces) {
             kd.forces = slot.chunk_force_view(c0);
             contact::add_pair_shares(list_, pair_shares_.data(), slot.pairs, c0, c1, kd.forces);
@@ -443,9 +453,6 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
         }
         if constexpr (!Law::has_history) {
           if (floor_in_update) {
-            const auto up = static_cast<std::size_t>(update_plane);
-            const auto floor = boundary::dense_wall_contact(
-                laws.wall[static_cast<std::size_t>(planes_[up].material)], planes_[up], slot.planes_at[up], dt);
             integrate::kick_drift(p_, kd, c0, c1, box_, x_ref_.data(), y_ref_.data(), z_ref_.data(), slot.moved,
                                   floor);
           }
