@@ -99,7 +99,10 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
 void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) {
   // Row lengths: the upper entries each block collected for its rows, and the lower
   // entries every block's upper entries make in the partners' rows.
-  std::vector<std::size_t> upper(n, 0), lower(n, 0);
+  std::vector<std::size_t>& upper = upper_count_;
+  std::vector<std::size_t>& lower = lower_count_;
+  upper.assign(n, 0);
+  lower.assign(n, 0);
   std::size_t i = 0;
   for (const VerletRows* b : blocks) {
     for (std::size_t k = 0; k < b->row_end.size(); ++k, ++i) {
@@ -118,7 +121,7 @@ void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) 
     u += upper[r];
   }
   // Within row j's lower part, the blocks' entries in block order: ascending partners.
-  std::vector<std::size_t> next(n);
+  std::vector<std::size_t>& next = lower_count_;  // the lower counts are used up
   for (std::size_t r = 0; r < n; ++r) next[r] = offsets_[r] + upper[r];
   for (VerletRows* b : blocks) {
     b->lower_next.assign(next.begin(), next.end());

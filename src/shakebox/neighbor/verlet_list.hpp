@@ -105,6 +105,7 @@ class VerletList {
                        std::size_t first, std::size_t last, VerletRows& out) const;
 
   std::vector<std::size_t> offsets_{0};
+  std::vector<std::size_t> upper_count_, lower_count_;  // arrange's scratch, reused between builds
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint32_t> owners_;
   std::vector<std::size_t> upper_offsets_{0};

@@ -226,9 +226,9 @@ void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t l
 }
 
 void Simulation::rebuild_size(int team) {
-  std::vector<neighbor::VerletRows*> blocks;
-  for (int t = 0; t < team; ++t) blocks.push_back(&slots_[static_cast<std::size_t>(t)].rows);
-  list_.arrange(blocks, p_.size());
+  block_rows_.clear();  // reused: no allocation per build
+  for (int t = 0; t < team; ++t) block_rows_.push_back(&slots_[static_cast<std::size_t>(t)].rows);
+  list_.arrange(block_rows_, p_.size());
   const std::size_t entries = list_.entries();
   pair_flags_.resize(entries / 2);  // one per upper entry
   pair_shares_.resize(entries);

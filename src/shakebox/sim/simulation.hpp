@@ -197,6 +197,7 @@ class Simulation {
   neighbor::VerletList old_list_;        // the list before the build (contact history)
   std::vector<contact::TangentialCundallStrack::State> new_history_;
   std::vector<ThreadSlot> slots_;
+  std::vector<neighbor::VerletRows*> block_rows_;  // the blocks' rows, in block order, for a build
   std::vector<std::size_t> split_;  // the blocks' boundaries the last call ended with
   SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
