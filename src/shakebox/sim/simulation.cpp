@@ -447,6 +447,7 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
           if (chunk_forces) {
             kd.forces = slot.chunk_force_view(c0);
             contact::add_pair_shares(list_, pair_shares_.data(), slot.pairs, c0, c1, kd.forces);
+            chunk_lap(slot.timing.sampled.pairs);
           }
           wall_phase(laws, slot.chunk_planes_at, c0, c1, slot.overlaps, chunk_forces ? kd.forces : force_view());
           chunk_lap(slot.timing.sampled.walls);
@@ -517,12 +518,15 @@ void Simulation::run_steps(const LawTables<Law>& laws, std::int64_t steps) {
   split_ = slots_[0].split;
   std::copy(std::begin(slots_[0].moved.shift), std::end(slots_[0].moved.shift), list_shift_);
   const StepTiming& timing = slots_[0].timing;
-  const double sampled = timing.sampled.walls + timing.sampled.integration;
-  const double wall_share = sampled > 0.0 ? timing.sampled.walls / sampled : 0.0;
-  timers_.integration += timing.phases.integration + timing.sampled.integration + (1.0 - wall_share) * timing.unsplit;
-  timers_.walls += timing.phases.walls + timing.sampled.walls + wall_share * timing.unsplit;
+  // The fused pass on unsampled steps, shared out as on the sampled ones (the chunks'
+  // pair-share sums count as pair contacts).
+  const double sampled = timing.sampled.walls + timing.sampled.integration + timing.sampled.pairs;
+  auto share_of = [&](double part) { return sampled > 0.0 ? part / sampled : 0.0; };
+  const double integration_share = sampled > 0.0 ? share_of(timing.sampled.integration) : 1.0;
+  timers_.integration += timing.phases.integration + timing.sampled.integration + integration_share * timing.unsplit;
+  timers_.walls += timing.phases.walls + timing.sampled.walls + share_of(timing.sampled.walls) * timing.unsplit;
+  timers_.pairs += timing.phases.pairs + timing.sampled.pairs + share_of(timing.sampled.pairs) * timing.unsplit;
   timers_.neighbor += timing.phases.neighbor;
-  timers_.pairs += timing.phases.pairs;
   step_ += steps;
   if (!verlet) thesis_started_ = true;
 }

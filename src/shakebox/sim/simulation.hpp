@@ -121,7 +121,7 @@ class Simulation {
   // Thread 0's phase times in one call of run_steps.
   struct StepTiming {
     PhaseTimers phases;
-    PhaseTimers sampled;   // walls and integration on the steps timed chunk by chunk [s]
+    PhaseTimers sampled;   // walls, integration and chunk pair sums, steps timed chunk by chunk [s]
     double unsplit = 0.0;  // the fused pass on the other steps [s]
   };
   // Per-thread scratch on its own cache lines, so threads never share a written line;
