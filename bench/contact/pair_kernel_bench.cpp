@@ -40,7 +40,6 @@ void run_pair_forces(benchmark::State& state, double squeeze, bool once) {
   // The kernels' scratch, as sim::Simulation keeps it.
   std::vector<std::uint32_t> touching;
   contact::PairScratch scratch;
-  std::vector<std::uint8_t> flags(list.entries() / 2);
   std::vector<contact::PairShare> shares(list.entries());
   std::visit(
       [&](const auto& law) {
@@ -50,8 +49,8 @@ void run_pair_forces(benchmark::State& state, double squeeze, bool once) {
           if (once) {
             for (auto _ : state) {
               contact::OverlapStats stats;
-              contact::pair_forces_once(&law, 1, k, tray.box, list, dt, 0, n, flags.data(), shares.data(), scratch,
-                                        out, stats, false);
+              contact::pair_forces_once(&law, 1, k, tray.box, list, dt, 0, n, shares.data(), scratch, out, stats,
+                                        false);
               benchmark::DoNotOptimize(stats);
               benchmark::ClobberMemory();
             }

@@ -76,12 +76,11 @@ Forces once_in_blocks(const Packing& p, const std::vector<std::size_t>& bounds) 
   const std::size_t n = p.x.size();
   Forces f(n);
   const Law law = reference_law();
-  std::vector<std::uint8_t> flags(p.list.entries());
   std::vector<contact::PairShare> shares(p.list.entries());
   for (std::size_t b = 0; b + 1 < bounds.size(); ++b) {
     contact::PairScratch scratch;
     contact::OverlapStats stats;
-    contact::pair_forces_once(&law, 1, p.view(), p.box, p.list, 1e-6, bounds[b], bounds[b + 1], flags.data(),
+    contact::pair_forces_once(&law, 1, p.view(), p.box, p.list, 1e-6, bounds[b], bounds[b + 1],
                               shares.data(), scratch, f.view(), stats, false);
   }
   return f;
@@ -142,14 +141,13 @@ TEST(PairForcesOnce, SharesSummedChunkByChunkIntoOwnBuffersGiveTheSameBits) {
   const std::size_t n = p.x.size();
   const Forces whole = once_in_blocks(p, {0, n});
   const Law law = reference_law();
-  std::vector<std::uint8_t> flags(p.list.entries());
   std::vector<contact::PairShare> shares(p.list.entries());
   const std::vector<std::size_t> blocks{0, 150, n};  // two threads' blocks
   Forces chunked(n);
   for (std::size_t b = 0; b + 1 < blocks.size(); ++b) {
     contact::PairScratch scratch;
     contact::OverlapStats stats;
-    contact::pair_shares_once(&law, 1, p.view(), p.box, p.list, 1e-6, blocks[b], blocks[b + 1], flags.data(),
+    contact::pair_shares_once(&law, 1, p.view(), p.box, p.list, 1e-6, blocks[b], blocks[b + 1],
                               shares.data(), scratch, stats);
     ASSERT_GT(scratch.upper_count + scratch.lower_count, 0u);
     constexpr std::size_t kChunk = 32;

@@ -64,7 +64,7 @@ std::size_t touching_upper(const double* __restrict x, const double* __restrict 
     std::size_t count = 0;
     for (std::size_t u = u0; u < u1; ++u) {
       const bool t = overlapping<kX, kY, kZ>(x, y, z, radius, owner[u], neighbor[u], b.len, b.inv);
-      flags[u] = t ? 1 : 0;
+      flags[u - u0] = t ? 1 : 0;
       touching[count] = static_cast<std::uint32_t>(u);
       count += t ? 1 : 0;
     }
@@ -76,7 +76,8 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t first,
                            std::size_t last, std::size_t l0, std::size_t l1,
-                           const std::uint8_t* __restrict flags, std::uint32_t* __restrict touching) noexcept {
+                           const std::uint8_t* __restrict flags, std::size_t u0,
+                           std::uint32_t* __restrict touching) noexcept {
   const Inverse b(box);
   const std::uint32_t* __restrict owner = list.lower().owner.data();
   const std::uint32_t* __restrict neighbor = list.lower().neighbor.data();
@@ -88,7 +89,7 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
       // The upper entry of a partner in the block was just tested; one outside it is
       // another thread's, and tested here the same way, as the pair (j, i).
       const bool t = j >= first && j < last
-                         ? flags[upper[l]] != 0
+                         ? flags[upper[l] - u0] != 0
                          : overlapping<kX, kY, kZ>(x, y, z, radius, j, owner[l], b.len, b.inv);
       touching[count] = static_cast<std::uint32_t>(l);
       count += t ? 1 : 0;

@@ -35,20 +35,22 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                              std::uint32_t* __restrict touching) noexcept;
 
 // Positions u0 .. u1 of the list's upper entries in contact, written to touching (their
-// number returned); flags[u] says for each whether it touches.
+// number returned); flags[u - u0] says for each whether it touches.
 std::size_t touching_upper(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t u0,
                            std::size_t u1, std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept;
 
-// Positions l0 .. l1 of the lower entries of rows [first, last) in contact: from the
-// flags for partners in [first, last) (touching_upper ran on their rows), else tested.
+// Positions l0 .. l1 of the lower entries of rows [first, last) in contact: for partners
+// in [first, last) from the flags touching_upper left for their upper entries (u0: the
+// position of the rows' first upper entry), else tested.
 std::size_t touching_lower(const double* __restrict x, const double* __restrict y,
                            const double* __restrict z, const double* __restrict radius,
                            const neighbor::VerletList& list, const core::Box& box, std::size_t first,
                            std::size_t last, std::size_t l0, std::size_t l1,
-                           const std::uint8_t* __restrict flags, std::uint32_t* __restrict touching) noexcept;
+                           const std::uint8_t* __restrict flags, std::size_t u0,
+                           std::uint32_t* __restrict touching) noexcept;
 
 inline void clear_forces(const ForceView& out, std::size_t first, std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
@@ -116,26 +118,28 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
 // The same for laws without history, each pair evaluated once, in two parts: the
 // shares of the block's pairs, then their sums onto the forces of any range of the
 // block's particles (the whole block, or chunk by chunk in the update pass, each
-// chunk's forces then staying in the core's nearest cache). flags has one slot per
-// upper entry, shares one per list entry; both are shared by the threads, each writing
-// only its own rows' slots. Sphere i sums its upper entries' shares, then its lower
-// entries', in row order: the same order whatever the blocks, and every share comes
+// chunk's forces then staying in the core's nearest cache). shares has one slot per list
+// entry, shared by the threads, each writing only its own rows' slots; the flags are the
+// thread's own (PairScratch::upper_flags). Sphere i sums its upper entries' shares, then
+// its lower entries', in row order: the same order whatever the blocks, and every share comes
 // from the one evaluation loop below, so the sums are bit-identical for any thread count.
 template <class Law>
 void pair_shares_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
-                      std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
-                      PairScratch& scratch, OverlapStats& stats) {
+                      std::size_t first, std::size_t last, PairShare* shares, PairScratch& scratch,
+                      OverlapStats& stats) {
   scratch.upper_count = scratch.lower_count = 0;
   if (first >= last) return;
   const std::size_t u0 = list.upper_begin(first), u1 = list.upper_begin(last);
   const std::size_t l0 = list.lower_begin(first), l1 = list.lower_begin(last);
   if (scratch.upper_touching.size() < u1 - u0) scratch.upper_touching.resize(u1 - u0);
   if (scratch.lower_touching.size() < l1 - l0) scratch.lower_touching.resize(l1 - l0);
+  if (scratch.upper_flags.size() < u1 - u0) scratch.upper_flags.resize(u1 - u0);
+  std::uint8_t* flags = scratch.upper_flags.data();
   const std::size_t nu =
       touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
-  const std::size_t nl =
-      touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, scratch.lower_touching.data());
+  const std::size_t nl = touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, u0,
+                                        scratch.lower_touching.data());
   scratch.upper_count = nu;
   scratch.lower_count = nl;
   // The pairs to evaluate, each from its upper entry, with where its two shares go:
@@ -178,10 +182,10 @@ void add_pair_shares(const neighbor::VerletList& list, const PairShare* shares, 
 template <class Law>
 void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
-                      std::size_t first, std::size_t last, std::uint8_t* flags, PairShare* shares,
-                      PairScratch& scratch, const ForceView& out, OverlapStats& stats, bool accumulate) {
+                      std::size_t first, std::size_t last, PairShare* shares, PairScratch& scratch,
+                      const ForceView& out, OverlapStats& stats, bool accumulate) {
   if (!accumulate) clear_forces(out, first, last);
-  pair_shares_once(laws, material_count, k, box, list, timestep, first, last, flags, shares, scratch, stats);
+  pair_shares_once(laws, material_count, k, box, list, timestep, first, last, shares, scratch, stats);
   if (first < last) add_pair_shares(list, shares, scratch, first, last, out);
 }
 

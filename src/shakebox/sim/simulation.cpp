@@ -138,7 +138,6 @@ Simulation::Simulation(SimulationState st, const core::Box& box, std::vector<bou
   list_.assign(std::move(st.list_offsets), std::move(st.list_neighbors), std::move(st.list_upper_offsets));
   // Older checkpoints lack the shift; zero is a bound too, only a looser one.
   if (st.list_shift.size() == 3) std::copy(st.list_shift.begin(), st.list_shift.end(), list_shift_);
-  pair_flags_.resize(list_.entries() / 2);
   pair_shares_.resize(list_.entries());
   track_planes();
 }
@@ -230,7 +229,6 @@ void Simulation::rebuild_size(int team) {
   for (int t = 0; t < team; ++t) block_rows_.push_back(&slots_[static_cast<std::size_t>(t)].rows);
   list_.arrange(block_rows_, p_.size());
   const std::size_t entries = list_.entries();
-  pair_flags_.resize(entries / 2);  // one per upper entry
   pair_shares_.resize(entries);
   if (has_history_) new_history_.assign(entries, {});
 }
@@ -283,8 +281,7 @@ void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::
   if constexpr (!Law::has_history) {
     if (shares_only) {
       contact::pair_shares_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
-                                settings_.timestep, first, last, pair_flags_.data(), pair_shares_.data(), slot.pairs,
-                                stats);
+                                settings_.timestep, first, last, pair_shares_.data(), slot.pairs, stats);
       return;
     }
   }
@@ -293,8 +290,8 @@ void Simulation::pair_phase(const LawTables<Law>& laws, std::size_t first, std::
                          settings_.timestep, first, last, slot.touching, force_view(), stats, accumulate);
   } else {
     contact::pair_forces_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
-                              settings_.timestep, first, last, pair_flags_.data(), pair_shares_.data(), slot.pairs,
-                              force_view(), stats, accumulate);
+                              settings_.timestep, first, last, pair_shares_.data(), slot.pairs, force_view(), stats,
+                              accumulate);
   }
 }
 

@@ -143,7 +143,7 @@ class Simulation {
     // core's nearest cache; the particles' own arrays would be written and read back
     // from memory every step (a quarter of the update pass's traffic). Zero between
     // chunks: the update pass clears what it used.
-    std::vector<double> chunk_forces;
+    core::GuardedVector<double> chunk_forces;
     contact::ForceView chunk_force_view(std::size_t c0) {
       chunk_forces.resize(6 * kFusedChunk, 0.0);
       double* f = chunk_forces.data();
@@ -206,7 +206,6 @@ class Simulation {
   double list_shift_[3] = {0.0, 0.0, 0.0};  // [m] the rebuild criterion's shift (DisplacementBounds)
   std::vector<contact::TangentialCundallStrack::State> pair_history_, wall_history_;
   // One slot per list entry for laws evaluated once per pair (contact::pair_forces_once).
-  std::vector<std::uint8_t> pair_flags_;
   std::vector<contact::PairShare> pair_shares_;
   core::ParticleArray<double> law_vx_, law_vy_, law_vz_;  // thesis scheme: the laws' velocity
   std::int64_t list_builds_ = 0;
