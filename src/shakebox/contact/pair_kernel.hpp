@@ -121,8 +121,9 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
 // chunk's forces then staying in the core's nearest cache). shares has one slot per list
 // entry, shared by the threads, each writing only its own rows' slots; the flags are the
 // thread's own (PairScratch::upper_flags). Sphere i sums its upper entries' shares, then
-// its lower entries', in row order: the same order whatever the blocks, and every share comes
-// from the one evaluation loop below, so the sums are bit-identical for any thread count.
+// its lower entries', in row order: the same order whatever the blocks, and every share
+// comes from the one evaluation loop below, so the sums are bit-identical for any thread
+// count.
 template <class Law>
 void pair_shares_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
