@@ -1,6 +1,6 @@
 // What one step barrier costs between the machine's cores: two threads passing
 // sim::SpinBarrier with nothing else to do. On this project's VM it is 55-80 ns in some
-// hours and 250-280 ns in others (where the host puts the two vCPUs), and the two-thread
+// hours and 250-390 ns in others (where the host puts the two vCPUs), and the two-thread
 // figures of docs/performance.md move with it: measure it in the same sitting.
 #include <benchmark/benchmark.h>
 #include <omp.h>
