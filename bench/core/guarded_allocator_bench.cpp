@@ -1,9 +1,9 @@
 // What core::GuardedAllocator is for: two threads each stream through their own half of
 // 12 arrays of 4000 doubles, one step after another with a barrier between (as the
-// simulation's threads do with their blocks), once with the halves adjacent in one
-// (guarded) block per quantity and once with each thread's half in a guarded block of
-// its own. A core's prefetchers run some 2 KiB past the end of what it streams through,
-// so adjacent halves trade lines at their boundary between the cores every step.
+// simulation's threads do with their blocks), with the halves in one (guarded) block per
+// quantity, a gap of 0, 512 or 2048 bytes between them, and with each thread's half in a
+// guarded block of its own. A core's prefetchers run some 2 KiB past the end of what it
+// streams through, so halves closer than that trade lines between the cores every step.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -49,17 +49,19 @@ void run(benchmark::State& state, const Halves& halves) {
       benchmark::Counter(static_cast<double>(state.iterations() * kSteps), benchmark::Counter::kIsRate);
 }
 
-void BM_NeighbourBlocks_Adjacent(benchmark::State& state) {
+// state.range(0): the gap between the two halves [bytes].
+void BM_NeighbourBlocks_Gap(benchmark::State& state) {
+  const auto gap = static_cast<std::size_t>(state.range(0)) / sizeof(double);
   std::vector<shakebox::core::GuardedVector<double>> owned;
-  for (std::size_t k = 0; k < kArrays; ++k) owned.emplace_back(2 * kHalf, 1.0);
+  for (std::size_t k = 0; k < kArrays; ++k) owned.emplace_back(2 * kHalf + gap, 1.0);
   Halves halves{};
   for (std::size_t k = 0; k < kArrays; ++k) {
     halves[0][k] = owned[k].data();
-    halves[1][k] = owned[k].data() + kHalf;
+    halves[1][k] = owned[k].data() + kHalf + gap;
   }
   run(state, halves);
 }
-BENCHMARK(BM_NeighbourBlocks_Adjacent)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighbourBlocks_Gap)->Arg(0)->Arg(512)->Arg(2048)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_NeighbourBlocks_Guarded(benchmark::State& state) {
   std::vector<shakebox::core::GuardedVector<double>> owned;
