@@ -81,3 +81,33 @@ PY
 done
 mv "$table.tmp" "$table"
 cat "$table"
+
+# The stripe count against time per variant (a running median over 5 s of frames), with
+# the experiment's counts, next to the table.
+/usr/bin/python3 - "$out" $variants <<'PY'
+import csv, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+out, variants = sys.argv[1], sys.argv[2:]
+fig, ax = plt.subplots(figsize=(8, 4.5), dpi=130)
+last = 0.0
+for v in variants:
+    rows = list(csv.DictReader(open(os.path.join(out, v.replace("=", "_"), "experiment", "stripes.csv"))))
+    t = np.array([float(r["time_s"]) for r in rows])
+    n = np.array([int(r["stripes"]) for r in rows])
+    centres = np.arange(2.5, t[-1], 1.0)
+    median = [np.median(n[(t >= c - 2.5) & (t < c + 2.5)]) if np.any((t >= c - 2.5) & (t < c + 2.5)) else np.nan
+              for c in centres]
+    last = max(last, t[-1])
+    ax.plot(centres, median, lw=2.0 if v == "default" else 1.2, label=v)
+ax.plot([10, 100, 1400, 3400], [12, 9, 5, 4], "ks", label="experiment (thesis 2.2.6)")
+ax.set_xlim(0, last)
+ax.set_xlabel("t since the recording start [s]")
+ax.set_ylabel("stripes (1.6 x mean, median over 5 s)")
+ax.set_title("The twin's sensitivity: one parameter changed at a time")
+ax.legend(fontsize=7, ncol=2)
+fig.tight_layout()
+fig.savefig(os.path.join(out, "sensitivity_stripes.png"))
+PY

@@ -62,7 +62,7 @@ io::Json analyse_long_run(const std::filesystem::path& run_dir, const std::files
   const RunInfo run = read_run_info(run_dir);
   const auto files = list_snapshots(run_dir);
   std::vector<double> all_times;
-  for (const auto& f : files) all_times.push_back(static_cast<double>(f.step) * run.timestep);
+  for (const auto& f : files) all_times.push_back(run.time_of(f.step));
   const PhaseSelection strobe = select_stroboscopic(all_times, run);
   const double length = run.box.length[0];
   const bool periodic = run.box.periodic[0];

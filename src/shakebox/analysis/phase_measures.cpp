@@ -160,7 +160,7 @@ PhaseMeasures measure_phase(const std::filesystem::path& run_dir, const PhaseMea
   const RunInfo run = read_run_info(run_dir);
   const auto files = list_snapshots(run_dir);
   std::vector<double> time;
-  for (const auto& f : files) time.push_back(static_cast<double>(f.step) * run.timestep);
+  for (const auto& f : files) time.push_back(run.time_of(f.step));
   PhaseMeasures m;
   m.amplitude = run.amplitude;
   m.angular_frequency = run.angular_frequency;

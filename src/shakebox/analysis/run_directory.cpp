@@ -43,6 +43,14 @@ double RunInfo::tray_phase(double time) const noexcept {
   return p;
 }
 
+double RunInfo::time_of(std::int64_t step) const noexcept {
+  for (std::size_t k = timesteps.size(); k-- > 0;) {
+    const sim::ClockPiece& p = timesteps[k];
+    if (step >= p.first_step || k == 0) return p.start_time + static_cast<double>(step - p.first_step) * p.timestep;
+  }
+  return static_cast<double>(step) * timestep;
+}
+
 RunInfo read_run_info(const std::filesystem::path& run_dir) {
   const auto file = run_dir / "run.json";
   std::error_code ec;
@@ -79,6 +87,17 @@ RunInfo read_run_info(const std::filesystem::path& run_dir) {
     }
   }
   run.timestep = number(json, "timestep", file, false);
+  if (const io::Json* pieces = json.find("timesteps"); pieces != nullptr && pieces->is_array()) {
+    for (const auto& e : pieces->as_array()) {
+      if (!e.is_object()) throw core::InputError(file.string() + ": \"timesteps\" must hold objects");
+      sim::ClockPiece p;
+      p.first_step = static_cast<std::int64_t>(number(e, "first_step", file, false));
+      p.start_time = number(e, "start_time_s", file, false);
+      p.timestep = number(e, "timestep_s", file, false);
+      if (!(p.timestep > 0.0)) throw core::InputError(file.string() + ": \"timesteps\": timestep_s must be positive");
+      run.timesteps.push_back(p);
+    }
+  }
   run.duration = number(json, "duration", file, false);
   run.snapshot_interval = number(json, "snapshot_interval", file, false);
   const io::Json* shaking = json.find("shaking");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "shakebox/core/box.hpp"
+#include "shakebox/sim/step_clock.hpp"
 
 namespace shakebox::analysis {
 
@@ -17,13 +18,16 @@ struct RunInfo {
   std::filesystem::path dir;
   std::size_t particles = 0;
   core::Box box;
-  double timestep = 0.0;           // [s]
+  double timestep = 0.0;           // [s], the smallest where it changes along the run
+  std::vector<sim::ClockPiece> timesteps;  // run.json's "timesteps"; empty in older runs
   double duration = 0.0;           // [s]
   double amplitude = 0.0;          // [m]
   double angular_frequency = 0.0;  // omega [rad/s]
   double phase = 0.0;              // phi [rad]
   double snapshot_interval = 0.0;  // [s], 0 if not given
 
+  // The time of a step [s], through the stretches of the run's steps where it has them.
+  [[nodiscard]] double time_of(std::int64_t step) const noexcept;
   // T = 2 pi / omega [s]; 0 for an unshaken tray.
   [[nodiscard]] double period() const noexcept;
   // omega t + phi wrapped into [0, 2 pi) [rad].

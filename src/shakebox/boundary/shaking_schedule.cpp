@@ -129,15 +129,17 @@ double ShakingSchedule::phase_angle(double t) const noexcept {
   return stages_.empty() ? 0.0 : kinematics(stage_at(t), t).theta;
 }
 
+double ShakingSchedule::ramp_speed_bound(const Stage& g) noexcept {
+  const double a = std::max(g.amplitude, g.from_amplitude), w = std::max(g.angular_frequency, g.from_frequency);
+  const double tau = g.ramp_end - g.begin;
+  // |A' sin| + |A theta' cos| <= |dA| max s' / tau + max A max omega, max s' = 3/2.
+  const double ramp = tau > 0.0 ? 1.5 * std::fabs(g.amplitude - g.from_amplitude) / tau : 0.0;
+  return ramp + a * w;
+}
+
 double ShakingSchedule::peak_speed() const noexcept {
   double v = 0.0;
-  for (const Stage& g : stages_) {
-    const double a = std::max(g.amplitude, g.from_amplitude), w = std::max(g.angular_frequency, g.from_frequency);
-    const double tau = g.ramp_end - g.begin;
-    // |A' sin| + |A theta' cos| <= |dA| max s' / tau + max A max omega, max s' = 3/2.
-    const double ramp = tau > 0.0 ? 1.5 * std::fabs(g.amplitude - g.from_amplitude) / tau : 0.0;
-    v = std::max(v, ramp + a * w);
-  }
+  for (const Stage& g : stages_) v = std::max(v, ramp_speed_bound(g));
   return v;
 }
 

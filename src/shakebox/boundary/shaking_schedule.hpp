@@ -65,6 +65,9 @@ class ShakingSchedule {
   [[nodiscard]] const Stage& stage_at(double t) const noexcept;
   // The largest tray speed anywhere in the schedule, bounded from above [m/s].
   [[nodiscard]] double peak_speed() const noexcept;
+  // The same bound over a stage's ramp (from begin to ramp_end), and after it: A omega [m/s].
+  [[nodiscard]] static double ramp_speed_bound(const Stage& stage) noexcept;
+  [[nodiscard]] static double steady_speed(const Stage& stage) noexcept { return stage.amplitude * stage.angular_frequency; }
   // The largest |displacement| anywhere in the schedule [m]: x = A(t) sin theta with A(t)
   // blended between two segments' amplitudes, so never beyond the larger.
   [[nodiscard]] double peak_displacement() const noexcept;

@@ -16,5 +16,7 @@ inline constexpr double kAutoStepsPerCollision = 16.0;
 
 // [s]
 [[nodiscard]] double shortest_collision_time(const Config& config);
+// The same at a given tray speed [m/s] (a stretch of a schedule) [s].
+[[nodiscard]] double collision_time_at(const Config& config, double tray_speed);
 
 }  // namespace shakebox::io

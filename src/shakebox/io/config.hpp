@@ -64,7 +64,10 @@ struct ShakingConfig {
 struct RunConfig {
   double duration = 20.0;   // [s]
   double timestep = 8e-6;   // [s]
-  bool timestep_auto = false;  // run.timestep = "auto": 1/20 of the collision duration of eq. 3.19
+  // run.timestep = "auto": 1/16 of the collision duration of eq. 3.19 (io/collision_time.hpp),
+  // timestep then the smallest; under a schedule each stretch of the shaking takes its own
+  // (scenario/tray_motion.hpp, run_clock).
+  bool timestep_auto = false;
   double gravity = -10.0;   // z component [m/s^2]
   integrate::Scheme integrator = integrate::Scheme::VelocityVerlet;
   bool confine_to_floor = false;

@@ -87,8 +87,15 @@ std::string resolved_toml(const Config& c) {
     if (k + 1 < c.shaking.segments.size() || g.duration > 0.0) o << "\nduration = " << number(g.duration);
     o << "\nramp = " << number(g.ramp) << "\nsnapshot_interval = " << number(g.snapshot_interval) << "\n";
   }
-  o << "\n[run]\nduration = " << number(c.run.duration) << "\ntimestep = " << number(c.run.timestep)
-    << "\ngravity = " << number(c.run.gravity) << "\nintegrator = " << q(integrate::to_string(c.run.integrator))
+  o << "\n[run]\nduration = " << number(c.run.duration) << "\ntimestep = ";
+  // "auto" stays "auto": under a schedule it is a step per stretch of the shaking, which
+  // one number cannot say; the comment gives the smallest.
+  if (c.run.timestep_auto) {
+    o << "\"auto\"   # " << number(c.run.timestep) << " s where the tray is fastest";
+  } else {
+    o << number(c.run.timestep);
+  }
+  o    << "\ngravity = " << number(c.run.gravity) << "\nintegrator = " << q(integrate::to_string(c.run.integrator))
     << "\nconfine_to_floor = " << b(c.run.confine_to_floor)
     << "\nmax_overlap_fraction = " << number(c.run.max_overlap_fraction)
     << "\nthreads = " << c.run.threads << "\nsteps_per_chunk = " << c.run.steps_per_chunk << "\n";

@@ -1,5 +1,6 @@
 #include "shakebox/scenario/tray_motion.hpp"
 
+#include "shakebox/io/collision_time.hpp"
 #include "shakebox/scenario/tray/tray_run.hpp"
 
 namespace shakebox::scenario {
@@ -35,6 +36,20 @@ std::vector<double> tray_snapshot_times(const io::Config& c) {
                           c.output.snapshot_interval, c.run.duration);
   }
   return tray_schedule(c)->snapshot_times(c.output.snapshot_turning_points);
+}
+
+sim::StepClock run_clock(const io::Config& c) {
+  const auto schedule = c.run.timestep_auto ? tray_schedule(c) : nullptr;
+  if (!schedule) return sim::StepClock(c.run.timestep, {});
+  const auto step_for = [&](double tray_speed) {
+    return io::collision_time_at(c, tray_speed) / io::kAutoStepsPerCollision;
+  };
+  std::vector<sim::StepClock::Change> changes;
+  for (const auto& g : schedule->stages()) {
+    if (g.ramp_end > g.begin) changes.push_back({g.begin, step_for(boundary::ShakingSchedule::ramp_speed_bound(g))});
+    changes.push_back({g.ramp_end, step_for(boundary::ShakingSchedule::steady_speed(g))});
+  }
+  return sim::StepClock(changes.front().timestep, changes);
 }
 
 }  // namespace shakebox::scenario

@@ -8,6 +8,7 @@
 #include "shakebox/boundary/motion.hpp"
 #include "shakebox/boundary/shaking_schedule.hpp"
 #include "shakebox/io/config.hpp"
+#include "shakebox/sim/step_clock.hpp"
 
 namespace shakebox::scenario {
 
@@ -22,5 +23,11 @@ namespace shakebox::scenario {
 // output.snapshot_turning_points-th turning point of the segment the tray is in, or that
 // segment's own snapshot_interval.
 [[nodiscard]] std::vector<double> tray_snapshot_times(const io::Config& config);
+
+// The run's time steps: run.timestep throughout, or with run.timestep = "auto" under a
+// schedule, each stretch of the shaking its own (1/16 of the collision duration at twice
+// its largest tray speed: a segment's ramp bounded as a whole, then A omega), so a slower
+// segment takes its longer step only once its ramp is over.
+[[nodiscard]] sim::StepClock run_clock(const io::Config& config);
 
 }  // namespace shakebox::scenario

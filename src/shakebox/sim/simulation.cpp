@@ -149,6 +149,14 @@ void Simulation::select_laws(const ContactSetup& contacts) {
   has_history_ = std::visit([](const auto& t) { return std::decay_t<decltype(t)>::Law::has_history; }, laws_);
 }
 
+void Simulation::change_timestep(double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("timestep must be positive");
+  if (dt == settings_.timestep) return;
+  start_time_ = time();
+  start_step_ = step_;
+  settings_.timestep = dt;
+}
+
 SimulationState Simulation::state() const {
   SimulationState st;
   st.particles = p_;

@@ -71,6 +71,10 @@ class Simulation {
   // Advances by `steps` time steps; returns the health of the state afterwards. Velocities
   // are synchronous with positions on return.
   Health advance(std::int64_t steps);
+  // Steps from now on take dt [s] (sim/step_clock.hpp): time() goes on from where it is.
+  // Between two calls of advance velocities are synchronous with positions, so the
+  // velocity-Verlet steps on either side need nothing else.
+  void change_timestep(double dt);
 
   [[nodiscard]] double time() const noexcept { return start_time_ + static_cast<double>(step_ - start_step_) * settings_.timestep; }
   [[nodiscard]] std::int64_t step() const noexcept { return step_; }

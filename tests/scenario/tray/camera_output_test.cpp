@@ -3,11 +3,7 @@
 // and a run stopped by a signal and resumed leaves the same frames, none twice, as one
 // run straight through.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -15,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "shakebox/core/snapshot.hpp"
@@ -108,24 +103,11 @@ TEST(CameraOutput, AResumedRunLeavesTheSameFramesOnce) {
   ASSERT_EQ(whole.code, 0) << whole.err;
 
   const fs::path parts = dir / "parts";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string command = std::string("exec ") + SHAKEBOX_BINARY + " run " + config +
-                                " --threads 1 --quiet --out " + parts.string() + " >/dev/null 2>&1";
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Stopped once a first batch is written and before the end: the frames after the
   // signal's checkpoint come again from the resumed run.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (CameraRecorder::batches(parts).size() < 2 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  kill(pid, SIGTERM);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(shakebox::test::run_cli_until("run " + config + " --threads 1 --quiet --out " + parts.string(),
+                                          [&] { return CameraRecorder::batches(parts).size() >= 2; }),
+            0);
   ASSERT_TRUE(fs::exists(parts / "checkpoint.bin")) << "the run ended before the signal";
   const auto resumed = shakebox::test::run_cli("run --resume " + parts.string() + " --threads 2 --quiet");
   ASSERT_EQ(resumed.code, 0) << resumed.err;

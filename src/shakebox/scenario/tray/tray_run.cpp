@@ -72,6 +72,18 @@ io::Json run_description(const io::Config& c, double snapshot_interval) {
   if (c.system.periodic[1]) periodic.push_back("y");
   j["periodic"] = periodic;
   j["timestep"] = c.run.timestep;
+  // The steps of the shaking's stretches (one entry for one step throughout): a frame's
+  // time is start_time_s + (step - first_step) timestep_s of the last entry not after it.
+  io::Json pieces = io::Json::array();
+  const sim::StepClock clock = run_clock(c);
+  for (const auto& piece : clock.pieces()) {
+    io::Json e = io::Json::object();
+    e["first_step"] = static_cast<double>(piece.first_step);
+    e["start_time_s"] = piece.start_time;
+    e["timestep_s"] = piece.timestep;
+    pieces.push_back(e);
+  }
+  j["timesteps"] = pieces;
   j["duration"] = c.run.duration;
   j["shaking"]["amplitude"] = c.shaking.amplitude;
   j["shaking"]["angular_frequency"] = c.shaking.angular_frequency;
@@ -251,6 +263,13 @@ RunResult run_tray(const io::Config& c, const RunOptions& o) {
                   tc, tc / dt));
   if (c.run.timestep_auto) {
     log.line(format("run.timestep = \"auto\": dt = %.4g s, 1/%g of that duration", dt, io::kAutoStepsPerCollision));
+    const sim::StepClock clock = run_clock(c);
+    if (clock.pieces().size() > 1) {
+      for (const auto& piece : clock.pieces()) {
+        log.line(format("  the shaking's stretch from t = %.6g s (step %.0f): dt = %.4g s", piece.start_time,
+                        static_cast<double>(piece.first_step), piece.timestep));
+      }
+    }
   }
   if (dt > tc / 15.0) {
     log.line(format("warning: dt is above 1/15 of the collision duration (%.3g s > %.3g s): contacts are "
@@ -292,7 +311,9 @@ RunResult resume_tray(const RunOptions& o) {
     throw core::InputError(config_file.string() + ": differs from the configuration the checkpoint was written with");
   }
   const int threads = resolve_threads(o.threads, c);
-  const EngineSetup engine = engine_setup(c, threads);
+  EngineSetup engine = engine_setup(c, threads);
+  // The step the saved state was taking: that of the stretch its own clock started in.
+  if (!cp.preparing) engine.settings.timestep = run_clock(c).piece_at(cp.state.start_step).timestep;
   if (std::string e = io::state_problem(cp.state, engine.contacts.particle_materials.size()); !e.empty()) {
     throw core::InputError(checkpoint_file.string() + ": damaged checkpoint: " + e);
   }
@@ -332,27 +353,28 @@ RunResult resume_tray(const RunOptions& o) {
 namespace {
 
 // Whether snapshot k of the run (of steps) is written in full beside the camera's frame.
-bool full_snapshot(const std::vector<std::int64_t>& steps, std::size_t k, double dt, const io::OutputConfig& o) {
+bool full_snapshot(const std::vector<std::int64_t>& steps, std::size_t k, const sim::StepClock& clock,
+                   const io::OutputConfig& o) {
   if (k + 1 == steps.size()) return true;
   const double every = o.full_snapshot_interval;
   if (!(every > 0.0)) return false;
-  const double before = k == 0 ? 0.0 : static_cast<double>(steps[k - 1]) * dt;
-  return std::floor(static_cast<double>(steps[k]) * dt / every) > std::floor(before / every);
+  const double before = k == 0 ? 0.0 : clock.time_at(steps[k - 1]);
+  return std::floor(clock.time_at(steps[k]) / every) > std::floor(before / every);
 }
 
 RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_clock::time_point wall_start) {
   const io::Config& c = session.config;
   const RunOptions& o = session.options;
   RunLog& log = session.log;
-  const double dt = sim.settings().timestep;
+  const sim::StepClock clock = run_clock(c);
   const double tc = shortest_collision_duration(c);
   const int threads = sim.settings().threads;
   const auto times = tray_snapshot_times(c);
   std::vector<std::int64_t> snapshot_steps;
-  for (double t : times) snapshot_steps.push_back(std::llround(t / dt));
+  for (double t : times) snapshot_steps.push_back(clock.step_at(t));
   snapshot_steps.erase(std::unique(snapshot_steps.begin(), snapshot_steps.end()), snapshot_steps.end());
   auto last_checkpoint = std::chrono::steady_clock::now();
-  const auto total = static_cast<std::int64_t>(std::llround(c.run.duration / dt));
+  const std::int64_t total = clock.step_at(c.run.duration);
   const std::int64_t chunk = c.run.steps_per_chunk;
   std::size_t next_snapshot = 0;
   while (next_snapshot < snapshot_steps.size() && snapshot_steps[next_snapshot] <= sim.step()) ++next_snapshot;
@@ -363,15 +385,16 @@ RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_c
   while (sim.step() < total) {
     // Chunk boundaries depend on step numbers only, never on timing: results stay
     // bit-identical whatever the machine, the thread count or the progress display.
-    std::int64_t next = std::min(total, (sim.step() / chunk + 1) * chunk);
+    std::int64_t next = std::min({total, (sim.step() / chunk + 1) * chunk, clock.next_change_after(sim.step())});
     if (next_snapshot < snapshot_steps.size()) next = std::min(next, snapshot_steps[next_snapshot]);
+    sim.change_timestep(clock.piece_at(sim.step()).timestep);
     if (sim.advance(next - sim.step()) != sim::Health::Ok) {
       result.ok = false;
       result.message = sim.health_message();
       break;
     }
     if (next_snapshot < snapshot_steps.size() && sim.step() == snapshot_steps[next_snapshot]) {
-      record_frame(session, sim.snapshot(), full_snapshot(snapshot_steps, next_snapshot, dt, c.output));
+      record_frame(session, sim.snapshot(), full_snapshot(snapshot_steps, next_snapshot, clock, c.output));
       ++next_snapshot;
     }
     progress.update(sim.time(), sim.step() - first_step);
@@ -418,7 +441,8 @@ RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_c
   summary["largest_overlap"] = sim.overlaps().max_overlap;
   summary["largest_overlap_fraction"] = sim.overlaps().max_fraction;
   summary["collision_duration_estimate"] = tc;
-  summary["collision_duration_over_timestep"] = tc / dt;
+  // The shortest collision over the run's smallest step, the one it was resolved with.
+  summary["collision_duration_over_timestep"] = tc / c.run.timestep;
   summary["list_builds"] = static_cast<double>(sim.list_builds());
   summary["snapshots"] = static_cast<double>(session.snapshots_written);
   if (c.output.camera) summary["camera_frames"] = static_cast<double>(next_snapshot + 1);
