@@ -14,6 +14,7 @@
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/csv.hpp"
 #include "shakebox/io/figure.hpp"
+#include "shakebox/io/gnuplot_script.hpp"
 #include "shakebox/io/image.hpp"
 #include "shakebox/io/number_text.hpp"
 
@@ -88,27 +89,62 @@ double drift_at(const std::vector<TwinFrame>& frames, const std::vector<double>&
   return drift[best];
 }
 
-// Frames stacked top to bottom with a 6 px gap, drawn with dark seeds on a bright tray
-// (the thesis' inverted colours).
-void write_montage(const std::vector<const core::Snapshot*>& frames, const fs::path& png) {
+// Frames stacked top to bottom as the camera saw them, dark seeds on a bright tray (the
+// thesis' inverted colours), each titled with its time since the recording start, on the
+// tray's axes in metres. Without gnuplot the bare frames, 6 px apart.
+void write_montage(const std::vector<const core::Snapshot*>& frames, const std::string& title, const fs::path& png) {
   RenderOptions o;
   o.particle = 0.0f;
   o.tray = 1.0f;
   std::vector<io::GreyImage> images;
   for (const core::Snapshot* s : frames) images.push_back(render_top_down(*s, o));
   if (images.empty()) return;
-  constexpr int kGap = 6;
-  int height = 0;
-  for (const auto& i : images) height += i.height + kGap;
-  io::GreyImage out(images.front().width, height - kGap, 0.5f);
-  int y0 = 0;
-  for (const auto& i : images) {
-    for (int y = 0; y < i.height; ++y) {
-      for (int x = 0; x < std::min(i.width, out.width); ++x) out.at(x, y0 + y) = i.at(x, y);
+  if (!io::gnuplot_available()) {
+    constexpr int kGap = 6;
+    int height = 0;
+    for (const auto& i : images) height += i.height + kGap;
+    io::GreyImage out(images.front().width, height - kGap, 0.5f);
+    int y0 = 0;
+    for (const auto& i : images) {
+      for (int y = 0; y < i.height; ++y) {
+        for (int x = 0; x < std::min(i.width, out.width); ++x) out.at(x, y0 + y) = i.at(x, y);
+      }
+      y0 += i.height + kGap;
     }
-    y0 += i.height + kGap;
+    io::write_grey_png(png, out);
+    return;
   }
-  io::write_grey_png(png, out);
+  io::GnuplotScript gp;
+  std::string& script = gp.script;
+  const double lx = frames.front()->box.length[0], ly = frames.front()->box.length[1];
+  const int width_px = 1400, panel_px = static_cast<int>(std::lround(1150.0 * ly / lx)) + 110;
+  script += "set palette grey\nunset colorbox\nset size ratio -1\nset tics out nomirror\n"
+            "set xrange [0:" + io::gp_number(lx) + "]\nset yrange [0:" + io::gp_number(ly) + "]\n"
+            "set lmargin at screen " + io::gp_number(110.0 / width_px) + "\nset rmargin at screen " +
+            io::gp_number(1.0 - 40.0 / width_px) + "\nset cbrange [0:1]\nset ylabel 'y [m]'\n"
+            // The same margins in every panel, the last one's x label included, so every
+            // frame is drawn at one scale.
+            "set tmargin 2.5\nset bmargin 3.5\n";
+  script += "set multiplot layout " + std::to_string(frames.size()) + ",1 title " + io::gp_quote(title) + "\n";
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const io::GreyImage& image = images[k];
+    // Row 0 of a rendered frame is the tray's far side, y = ly.
+    std::vector<double> x(static_cast<std::size_t>(image.width)), y(static_cast<std::size_t>(image.height));
+    for (int i = 0; i < image.width; ++i) x[static_cast<std::size_t>(i)] = (i + 0.5) * lx / image.width;
+    std::vector<float> z(image.value.size());
+    for (int j = 0; j < image.height; ++j) {
+      y[static_cast<std::size_t>(j)] = (j + 0.5) * ly / image.height;
+      for (int i = 0; i < image.width; ++i) {
+        z[static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(i)] =
+            image.at(i, image.height - 1 - j);
+      }
+    }
+    script += "set title " + io::gp_quote("t = " + num(frames[k]->time, "%.2f") + " s") + "\n";
+    script += k + 1 == frames.size() ? "set xlabel 'x in the tray [m]'\n" : "unset xlabel\n";
+    script += "plot " + gp.matrix(x, y, z) + " binary matrix " + io::GnuplotScript::image_style(x, y) + " notitle\n";
+  }
+  script += "unset multiplot\n";
+  gp.draw(png, width_px, panel_px * static_cast<int>(frames.size()) + 40);
 }
 
 void write_figures(const TwinResults& r, const fs::path& out, io::Json& j) {
@@ -121,8 +157,10 @@ void write_figures(const TwinResults& r, const fs::path& out, io::Json& j) {
     if (!first_times.empty()) first_times += ", ";
     first_times += num(p.time, "%.2f");
   }
-  write_montage(first, out / "frames_first_5s.png");
-  write_montage({&r.pictures.front(), &r.last}, out / "frames_start_end.png");
+  write_montage(first, "The twin's first seconds as the camera saw them (cf. thesis fig. 2.12)",
+                out / "frames_first_5s.png");
+  write_montage({&r.pictures.front(), &r.last}, "The twin at the recording start and at its end (cf. thesis fig. 2.15)",
+                out / "frames_start_end.png");
   j["figures"]["frames_first_5s"] = "frames_first_5s.png (t = " + first_times + " s)";
   j["figures"]["frames_start_end"] = "frames_start_end.png (t = " + num(r.pictures.front().time, "%.2f") + " and " +
                                      num(r.last.time, "%.1f") + " s)";

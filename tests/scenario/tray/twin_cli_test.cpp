@@ -50,6 +50,16 @@ TEST(Twin, ASmallClosedTrayRunsThroughRenderAndImageProfile) {
   const io::Json* used = j.find("frames");
   ASSERT_NE(used, nullptr);
   EXPECT_EQ(static_cast<int>(test::json_number(*used, "analysed")), frames);
+  // And the comparison with the experiment, figures included (with gnuplot, the frames on
+  // the tray's axes; without, the bare frames).
+  const auto compared = test::run_cli("experiment " + (dir / "run").string() + " --recording-start 0.5 --out " +
+                                      (dir / "compared").string());
+  ASSERT_EQ(compared.code, 0) << compared.err;
+  for (const char* figure : {"frames_first_5s.png", "frames_start_end.png"}) {
+    const io::GreyImage image = io::read_grey_image(dir / "compared" / figure);
+    EXPECT_GT(image.width, 0) << figure;
+  }
+  EXPECT_NE(test::slurp(dir / "compared" / "report.md").find("| stripes at 10 s | 12 |"), std::string::npos);
   fs::remove_all(dir);
 }
 
