@@ -19,6 +19,7 @@
 #include "shakebox/io/atomic_file.hpp"
 #include "shakebox/io/h5md.hpp"
 #include "shakebox/io/limits.hpp"
+#include "shakebox/scenario/tray/camera_output.hpp"
 
 namespace shakebox::analysis {
 namespace {
@@ -272,6 +273,13 @@ io::Json analyze_run(const std::filesystem::path& run_dir, const std::filesystem
     r.plateaus.assign(options.plateau_windows.size(), std::nullopt);
   }
   if (!r.tracer_found) r.warnings.push_back("tracer id " + std::to_string(options.tracer_id) + " not found");
+  // A run with output.camera keeps most of its frames as positions only: what is read
+  // here are its full snapshots, a few of them.
+  if (const auto batches = scenario::CameraRecorder::batches(run_dir); !batches.empty()) {
+    r.notes.push_back("this run keeps its frames in " + std::to_string(batches.size()) +
+                      " camera batches (output.camera), positions only; analyze reads its " +
+                      std::to_string(files.size()) + " full snapshots, `shakebox experiment` reads every frame");
+  }
 
   write_analysis_data(r);
   if (options.figures) write_analysis_figures(r);

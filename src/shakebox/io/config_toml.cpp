@@ -95,7 +95,7 @@ std::string resolved_toml(const Config& c) {
   } else {
     o << number(c.run.timestep);
   }
-  o    << "\ngravity = " << number(c.run.gravity) << "\nintegrator = " << q(integrate::to_string(c.run.integrator))
+  o << "\ngravity = " << number(c.run.gravity) << "\nintegrator = " << q(integrate::to_string(c.run.integrator))
     << "\nconfine_to_floor = " << b(c.run.confine_to_floor)
     << "\nmax_overlap_fraction = " << number(c.run.max_overlap_fraction)
     << "\nthreads = " << c.run.threads << "\nsteps_per_chunk = " << c.run.steps_per_chunk << "\n";

@@ -84,6 +84,11 @@ TEST(CameraOutput, FramesAreTheRunsSnapshotsInBinary32) {
   for (const auto& s : snapshots(dir / "camera")) written.push_back(s.step);
   EXPECT_EQ(written, expected);
   EXPECT_LT(written.size(), reference.size());
+  // analyze reads the full snapshots only, and says so.
+  const auto analysed = shakebox::test::run_cli("analyze " + (dir / "camera").string() + " --no-figures --out " +
+                                                (dir / "analysis").string());
+  ASSERT_EQ(analysed.code, 0) << analysed.err;
+  EXPECT_NE(shakebox::test::slurp(dir / "analysis" / "report.md").find("camera batches (output.camera)"), std::string::npos);
   fs::remove_all(dir);
 }
 
