@@ -7,7 +7,9 @@
 
 namespace shakebox::test {
 
-inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+// Any allocators: a snapshot's arrays, or the particles' own (core::ParticleArray).
+template <class A, class B>
+bool same_bits(const std::vector<double, A>& a, const std::vector<double, B>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 

@@ -88,3 +88,66 @@ TEST(WallKernel, CandidatesGiveTheForcesOfTheFullLoop) {
   EXPECT_EQ(all_stats.max_overlap, candidate_stats.max_overlap);
   EXPECT_GT(all_stats.max_overlap, 0.0);
 }
+
+namespace {
+// Every law the floor's dense loop can take: those without history.
+template <class Law>
+void expect_floor_contact_equals_general_plane(std::uint64_t seed) {
+  const boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0),
+                              0, true};
+  ASSERT_TRUE(boundary::faces_up(floor));
+  contact::ContactParameters c = test::reference_contact_parameters();
+  c.normal_stiffness = 2.0e3;
+  c.normal_damping = 0.05;
+  const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, c);
+  const double dt = 8e-6;
+  const boundary::PlaneAt at = boundary::plane_at(floor, 0.1);
+  const auto general = boundary::dense_wall_contact(law, floor, at, dt);
+  const auto up = boundary::floor_contact(law, at, dt);
+  core::Rng rng(seed);
+  std::size_t touching = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double r = rng.uniform(2.5e-4, 5e-4);
+    // Resting, sliding, rolling, spinning about z, at rest (exact zeros) and off the floor.
+    const int kind = i % 6;
+    const double x = rng.uniform(0.0, 0.4), y = rng.uniform(r, 0.02 - r);
+    const double z = kind == 5 ? r * rng.uniform(1.0, 1.2) : r * rng.uniform(0.97, 1.0);
+    const double vx = kind == 4 ? 0.0 : rng.uniform(-0.3, 0.3), vy = kind == 4 ? 0.0 : rng.uniform(-0.1, 0.1);
+    const double vz = kind == 4 ? 0.0 : rng.uniform(-0.05, 0.05);
+    const double wx = kind == 3 || kind == 4 ? 0.0 : rng.uniform(-200.0, 200.0);
+    const double wy = kind == 4 ? 0.0 : rng.uniform(-200.0, 200.0), wz = kind == 3 ? rng.uniform(-50.0, 50.0) : 0.0;
+    const contact::ContactForce a = general(x, y, z, vx, vy, vz, wx, wy, wz, r);
+    const contact::ContactForce b = up(x, y, z, vx, vy, vz, wx, wy, wz, r);
+    touching += a.normal_force > 0.0 ? 1 : 0;
+    // The same operations but for products with 0 and 1 and where a product is fused into
+    // a sum: some 60 roundings of 1.1e-16 each, relative to the vector's size.
+    const double tol = 1e-13;
+    ASSERT_EQ(a.normal_force, b.normal_force) << i;
+    ASSERT_LE(core::norm(a.force - b.force), tol * core::norm(a.force)) << i;
+    ASSERT_LE(core::norm(a.torque - b.torque), tol * core::norm(a.torque)) << i;
+  }
+  EXPECT_GT(touching, 20000u / 2);
+}
+}  // namespace
+
+// The floor with its normal as a type (contact::UnitZ) gives the general plane's contact
+// with normal (0, 0, 1) to round-off, for every law of the floor's dense loop.
+TEST(WallKernel, FloorContactEqualsTheGeneralPlaneFacingUp) {
+  using namespace contact;
+  expect_floor_contact_equals_general_plane<ContactLaw<NormalHertzViscoelastic, TangentialHaffWerner, RollingBrilliantovPoschel>>(1);
+  expect_floor_contact_equals_general_plane<ContactLaw<NormalHertzViscoelastic, TangentialHaffWerner, RollingNone>>(2);
+  expect_floor_contact_equals_general_plane<ContactLaw<NormalHertzViscoelastic, TangentialNone, RollingBrilliantovPoschel>>(3);
+  expect_floor_contact_equals_general_plane<ContactLaw<NormalLinearDashpot, TangentialHaffWerner, RollingBrilliantovPoschel>>(4);
+  expect_floor_contact_equals_general_plane<ContactLaw<NormalLinearDashpot, TangentialNone, RollingNone>>(5);
+}
+
+TEST(WallKernel, OnlyAPlaneWithNormalPlusZFacesUp) {
+  boundary::Plane p{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion{}, 0, true};
+  EXPECT_TRUE(boundary::faces_up(p));
+  p.normal = {0, 0, -1};
+  EXPECT_FALSE(boundary::faces_up(p));
+  p.normal = {0, 1, 0};
+  EXPECT_FALSE(boundary::faces_up(p));
+  p.normal = {1e-17, 0, 1};
+  EXPECT_FALSE(boundary::faces_up(p));
+}

@@ -9,6 +9,7 @@
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/law_choice.hpp"
 #include "../reference_contacts.hpp"
+#include "../same_bits.hpp"
 #include "shakebox/core/rng.hpp"
 
 using namespace shakebox;
@@ -33,6 +34,18 @@ core::Particles spheres_on_floor(std::size_t n, std::uint64_t seed) {
   return p;
 }
 
+// A whole velocity-Verlet step of dt under gravity, the forces cleared once used, as the
+// engine's fused pass takes it.
+integrate::KickDrift full_step(double dt) {
+  integrate::KickDrift kd;
+  kd.timestep = dt;
+  kd.gravity = {0.0, 0.0, -10.0};
+  kd.kick_translation = 1.0;
+  kd.kick_rotation = 1.0;
+  kd.clear_forces = true;
+  return kd;
+}
+
 }  // namespace
 
 TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
@@ -46,12 +59,7 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, c);
   const double dt = 8e-6, t = 0.1;
   const boundary::PlaneAt at = boundary::plane_at(floor, t);
-  integrate::KickDrift kd;
-  kd.timestep = dt;
-  kd.gravity = {0.0, 0.0, -10.0};
-  kd.kick_translation = 1.0;
-  kd.kick_rotation = 1.0;
-  kd.clear_forces = true;
+  const integrate::KickDrift kd = full_step(dt);
   core::ParticleArray<double> x_ref = fused.x, y_ref = fused.y, z_ref = fused.z;
 
   contact::OverlapStats stats;
@@ -65,7 +73,7 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   neighbor::DisplacementBounds moved_separate, moved_fused;
   integrate::kick_drift(separate, kd, 0, n, box, x_ref.data(), y_ref.data(), z_ref.data(), moved_separate);
   integrate::kick_drift(fused, kd, 0, n, box, x_ref.data(), y_ref.data(), z_ref.data(), moved_fused,
-                        boundary::dense_wall_contact(law, floor, at, dt));
+                        boundary::floor_contact(law, at, dt));
 
   std::size_t touching = 0;
   for (std::size_t i = 0; i < n; ++i) touching += fused.z[i] < fused.radius[i] ? 1 : 0;
@@ -82,6 +90,39 @@ TEST(UpdatePass, FloorAsLocalForceMatchesFloorLoopThenUpdate) {
   }
 }
 
+// With the floor inside the pass, a sphere's bits do not depend on where the range it is
+// moved in begins: blocks start anywhere (a resumed run's even split, the balanced split
+// of the run it continues), and a range's first and last spheres may be taken by the
+// loop's scalar remainder instead of its vector body. Fails if the floor's surface
+// velocity leaves the fusing of w R into its difference to the compiler.
+TEST(UpdatePass, FloorInThePassGivesTheSameBitsForAnySplit) {
+  const std::size_t n = 777;
+  const core::Particles start = spheres_on_floor(n, 11);
+  core::Box box;
+  const boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0),
+                              0, true};
+  const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, test::reference_contact_parameters());
+  const double dt = 8e-6;
+  const auto up = boundary::floor_contact(law, boundary::plane_at(floor, 0.1), dt);
+  const integrate::KickDrift kd = full_step(dt);
+  const core::ParticleArray<double> x_ref = start.x, y_ref = start.y, z_ref = start.z;
+  core::Particles whole = start;
+  neighbor::DisplacementBounds moved;
+  integrate::kick_drift(whole, kd, 0, n, box, x_ref.data(), y_ref.data(), z_ref.data(), moved, up);
+  for (std::size_t piece : {std::size_t{3}, std::size_t{5}, std::size_t{37}}) {
+    core::Particles parts = start;
+    for (std::size_t first = 0; first < n; first += piece) {
+      integrate::kick_drift(parts, kd, first, std::min(n, first + piece), box, x_ref.data(), y_ref.data(),
+                            z_ref.data(), moved, up);
+    }
+    EXPECT_TRUE(test::same_bits(whole.vx, parts.vx)) << "pieces of " << piece;
+    EXPECT_TRUE(test::same_bits(whole.vy, parts.vy)) << "pieces of " << piece;
+    EXPECT_TRUE(test::same_bits(whole.wx, parts.wx)) << "pieces of " << piece;
+    EXPECT_TRUE(test::same_bits(whole.wy, parts.wy)) << "pieces of " << piece;
+    EXPECT_TRUE(test::same_bits(whole.x, parts.x)) << "pieces of " << piece;
+  }
+}
+
 // The rebuild criterion's bounds from the vectorised pass are those of including each
 // sphere's displacement one by one, bit for bit, for any split into blocks: the list is
 // rebuilt at the same step whatever the thread count.
@@ -89,11 +130,8 @@ TEST(UpdatePass, DisplacementBoundsMatchOneByOneForAnySplit) {
   const std::size_t n = 777;
   const core::Particles start = spheres_on_floor(n, 3);
   core::Box box;  // closed: displacements need no minimum image
-  integrate::KickDrift kd;
-  kd.timestep = 1e-3;  // long, so that the spheres move by ~1e-4 m
-  kd.gravity = {0.0, 0.0, -10.0};
-  kd.kick_translation = 1.0;
-  kd.kick_rotation = 1.0;
+  integrate::KickDrift kd = full_step(1e-3);  // long, so that the spheres move by ~1e-4 m
+  kd.clear_forces = false;
   const core::ParticleArray<double> x_ref = start.x, y_ref = start.y, z_ref = start.z;
   const double shift[3] = {2e-5, -1e-5, -3e-5};
   for (std::size_t split : {std::size_t{0}, std::size_t{5}, std::size_t{388}, std::size_t{776}}) {
@@ -140,12 +178,7 @@ TEST(UpdatePass, ForcesFromAChunkBufferMatchTheParticlesArrays) {
     f[5 * m + i - c0] = from_buffer.tz[i];
   }
   core::Box box;
-  integrate::KickDrift kd;
-  kd.timestep = 8e-6;
-  kd.gravity = {0.0, 0.0, -10.0};
-  kd.kick_translation = 1.0;
-  kd.kick_rotation = 1.0;
-  kd.clear_forces = true;
+  integrate::KickDrift kd = full_step(8e-6);
   const core::ParticleArray<double> x_ref = from_arrays.x, y_ref = from_arrays.y, z_ref = from_arrays.z;
   neighbor::DisplacementBounds a, b;
   integrate::kick_drift(from_arrays, kd, c0, c1, box, x_ref.data(), y_ref.data(), z_ref.data(), a);

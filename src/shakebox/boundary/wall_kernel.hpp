@@ -57,24 +57,34 @@ inline void advance_chunk(PlaneAt& chunk, const PlaneAt& block, std::size_t last
   return plane.mostly_in_contact && !law_has_history && particle_material_count == 1;
 }
 
+// Whether the plane's normal is +z exactly, so that its contacts can be evaluated with
+// contact::UnitZ (floor_contact).
+[[nodiscard]] inline bool faces_up(const Plane& plane) noexcept {
+  return plane.normal.x == 0.0 && plane.normal.y == 0.0 && plane.normal.z == 1.0;
+}
+
 // One plane's contact law on one particle, masked to zero where the sphere does not
 // touch, from scalars only: the body of dense_wall_loop, and the local force the fused
-// update pass (integrate/update_pass.hpp) adds before its kick.
-template <class Law>
+// update pass (integrate/update_pass.hpp) adds before its kick. Normal: Vec3, or
+// contact::UnitZ for a floor (floor_contact): the same contact in fewer operations.
+template <class Law, class Normal = Vec3>
 struct DenseWallContact {
   static constexpr bool kActive = true;
   Law law;
   double ox, oy, oz;  // the plane's origin now [m]
-  double nx, ny, nz;  // its unit normal
+  Normal normal;      // its unit normal
   double ux, uy, uz;  // its velocity now [m/s]
   double timestep;    // [s]
 
-  [[nodiscard]] contact::ContactForce operator()(double x, double y, double z, double vx, double vy, double vz,
-                                                 double wx, double wy, double wz, double r) const noexcept {
-    const double height = (x - ox) * nx + (y - oy) * ny + (z - oz) * nz;
+  // Always inlined: a call would keep the loops scalar, and GCC's inlining budget runs
+  // out over the loops' instantiations (two normals, eight laws).
+  [[nodiscard, gnu::always_inline]] contact::ContactForce operator()(double x, double y, double z, double vx,
+                                                                     double vy, double vz, double wx, double wy,
+                                                                     double wz, double r) const noexcept {
+    const double height = dot(Vec3{x - ox, y - oy, z - oz}, normal);
     const double touching = height < r ? 1.0 : 0.0;
-    const contact::ContactGeometry g = contact::wall_geometry(
-        {nx, ny, nz}, height < r ? height : r, r, {vx, vy, vz}, {wx, wy, wz}, {ux, uy, uz}, timestep);
+    const auto g = contact::wall_geometry(normal, height < r ? height : r, r, {vx, vy, vz}, {wx, wy, wz},
+                                          {ux, uy, uz}, timestep);
     typename Law::State scratch{};
     const contact::ContactForce c = law.evaluate(g, scratch);
     return {c.force * touching, c.torque * touching, c.normal_force * touching};
@@ -84,14 +94,21 @@ struct DenseWallContact {
 template <class Law>
 [[nodiscard]] DenseWallContact<Law> dense_wall_contact(const Law& law, const Plane& plane, const PlaneAt& at,
                                                        double timestep) noexcept {
-  return {law, at.origin.x, at.origin.y, at.origin.z, plane.normal.x, plane.normal.y, plane.normal.z,
-          at.velocity.x, at.velocity.y, at.velocity.z, timestep};
+  return {law, at.origin.x, at.origin.y, at.origin.z, plane.normal, at.velocity.x, at.velocity.y, at.velocity.z,
+          timestep};
+}
+
+// The same for a plane that faces_up.
+template <class Law>
+[[nodiscard]] DenseWallContact<Law, contact::UnitZ> floor_contact(const Law& law, const PlaneAt& at,
+                                                                  double timestep) noexcept {
+  return {law, at.origin.x, at.origin.y, at.origin.z, {}, at.velocity.x, at.velocity.y, at.velocity.z, timestep};
 }
 
 // The branch-free loop itself. Restrict-qualified parameters: GCC honours restrict on
 // parameters, and without it the loop would not vectorise.
-template <class Law>
-[[gnu::noinline]] void dense_wall_loop(const DenseWallContact<Law> contact, const double* __restrict x,
+template <class Law, class Normal>
+[[gnu::noinline]] void dense_wall_loop(const DenseWallContact<Law, Normal> contact, const double* __restrict x,
                                        const double* __restrict y, const double* __restrict z,
                                        const double* __restrict vx, const double* __restrict vy,
                                        const double* __restrict vz, const double* __restrict wx,
@@ -142,9 +159,15 @@ void dense_wall_forces(const Law* laws, const Plane& plane, const PlaneAt& at,
   const Vec3 n = plane.normal;
   wall_overlap_stats(at.origin.x, at.origin.y, at.origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last,
                      stats);
-  dense_wall_loop(dense_wall_contact(laws[static_cast<std::size_t>(plane.material)], plane, at, timestep), k.x,
-                  k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz, out.tx,
-                  out.ty, out.tz, first, last);
+  const Law& law = laws[static_cast<std::size_t>(plane.material)];
+  auto loop = [&](const auto& contact) {
+    dense_wall_loop(contact, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz,
+                    out.tx, out.ty, out.tz, first, last);
+  };
+  // A floor as the update pass evaluates it (the step's first forces, a resumed run's),
+  // so that both give the same bits.
+  if (faces_up(plane)) loop(floor_contact(law, at, timestep));
+  else loop(dense_wall_contact(law, plane, at, timestep));
 }
 
 // One particle against one plane, through the general (branching) path.

@@ -62,7 +62,10 @@ struct ContactLaw {
   T tangential;
   R rolling;
 
-  [[nodiscard]] ContactForce evaluate(const ContactGeometry& g, State& state) const noexcept {
+  // Geometry: ContactGeometry, or FloorGeometry for the floor's dense loop (laws without
+  // history; the sub-models take either).
+  template <class Geometry>
+  [[nodiscard]] ContactForce evaluate(const Geometry& g, State& state) const noexcept {
     const double fn = normal.force(g);
     const Vec3 ft = tangential.force(g, fn, state);
     // The tangential force acts at the contact point, -R_i n from i's centre.

@@ -32,7 +32,8 @@ struct NormalHertzViscoelastic {
   double dissipation = 0.0;         // A [s]
   double dissipation_factor = 1.0;  // c: 1 (eq. 3.8) or 3/2 (eq. 4.25)
 
-  [[nodiscard]] double force(const ContactGeometry& g) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] double force(const Geometry& g) const noexcept {
     // rho_el sqrt(xi) (xi + c A dxi/dt) with one square root for both factors.
     const double f = elastic_constant * std::sqrt(g.effective_radius * g.overlap) *
                      (g.overlap + dissipation_factor * dissipation * g.overlap_rate);

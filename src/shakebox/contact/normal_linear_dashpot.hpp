@@ -26,7 +26,8 @@ struct NormalLinearDashpot {
   double stiffness = 0.0;  // k [N/m]
   double damping = 0.0;    // gamma [kg/s]
 
-  [[nodiscard]] double force(const ContactGeometry& g) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] double force(const Geometry& g) const noexcept {
     const double f = stiffness * g.overlap + damping * g.overlap_rate;
     return f > 0.0 ? f : 0.0;
   }

@@ -27,7 +27,8 @@ struct RollingBrilliantovPoschel {
     return {p.rolling_friction};
   }
 
-  [[nodiscard]] Vec3 torque(const ContactGeometry& g, double normal_force) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] Vec3 torque(const Geometry& g, double normal_force) const noexcept {
     const double rolling_speed = norm(cross(g.spin_i * g.radius_i + g.spin_j * g.radius_j, g.normal));
     const double spin = norm(g.spin_i);
     const double s = spin > 0.0 ? coefficient * rolling_speed * normal_force / spin : 0.0;
@@ -55,7 +56,8 @@ struct RollingNone {
   struct Pair {
     Vec3 on_i, on_j;
   };
-  [[nodiscard]] Vec3 torque(const ContactGeometry&, double) const noexcept { return {}; }
+  template <class Geometry>
+  [[nodiscard]] Vec3 torque(const Geometry&, double) const noexcept { return {}; }
   [[nodiscard]] Pair torques(const ContactGeometry&, double) const noexcept { return {}; }
 };
 

@@ -28,7 +28,8 @@ struct TangentialHaffWerner {
 
   struct State {};
 
-  [[nodiscard]] Vec3 force(const ContactGeometry& g, double normal_force, State&) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] Vec3 force(const Geometry& g, double normal_force, State&) const noexcept {
     const Vec3 vt = tangential_velocity(g);
     const double speed = norm(vt);
     const double cap = friction * normal_force;

@@ -14,7 +14,8 @@ struct TangentialNone {
   static constexpr std::string_view title = "";
   static constexpr std::array<LawParameter, 0> parameters{};
   struct State {};
-  [[nodiscard]] Vec3 force(const ContactGeometry&, double, State&) const noexcept { return {}; }
+  template <class Geometry>
+  [[nodiscard]] Vec3 force(const Geometry&, double, State&) const noexcept { return {}; }
   [[nodiscard]] static TangentialNone from(const ContactParameters&, const LawOptions&) noexcept { return {}; }
 };
 

@@ -100,7 +100,8 @@ template <class Law>
   plan.has_history = has_history;
   plan.balance_every = settings_.balance_every;
   for (std::size_t w = 0; w < planes_.size() && plan.update_plane < 0; ++w) {
-    if (boundary::takes_dense_loop(planes_[w], has_history, particle_material_count_)) {
+    if (boundary::takes_dense_loop(planes_[w], has_history, particle_material_count_) &&
+        boundary::faces_up(planes_[w])) {
       plan.update_plane = static_cast<std::ptrdiff_t>(w);
     }
   }
@@ -147,12 +148,12 @@ template <class Law>
   // Each chunk's planes: the block's, with candidates narrowed chunk by chunk.
   slot.chunk_planes_at = slot.planes_at;
   for (auto& at : slot.chunk_planes_at) at.candidates_end = at.candidates;
-  boundary::DenseWallContact<Law> floor{};
+  boundary::DenseWallContact<Law, contact::UnitZ> floor{};
   if (f.floor_in_update) {
     const auto up = static_cast<std::size_t>(plan.update_plane);
     slot.chunk_planes_at[up].forces_in_update_pass = true;
-    floor = boundary::dense_wall_contact(laws.wall[static_cast<std::size_t>(planes_[up].material)], planes_[up],
-                                         slot.planes_at[up], plan.dt);
+    floor = boundary::floor_contact(laws.wall[static_cast<std::size_t>(planes_[up].material)], slot.planes_at[up],
+                                    plan.dt);
   }
   slot.moved.reset();  // the list's validity depends on where particles are now, not were
   auto chunk_lap = [&](double& total) { if (f.sampled) b.lap(total); };

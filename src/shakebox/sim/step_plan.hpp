@@ -33,7 +33,7 @@ struct StepPlan {
   bool has_history = false;
   int threads = 1;
   int balance_every = 0;
-  std::ptrdiff_t update_plane = -1;  // the first dense plane, evaluated in the update pass
+  std::ptrdiff_t update_plane = -1;  // the first dense plane facing up, evaluated in the update pass
 
   [[nodiscard]] double time_of(std::int64_t s) const noexcept {
     return start_time + static_cast<double>(step0 + s - start_step) * dt;

@@ -91,10 +91,11 @@ struct StepTraffic {
 [[nodiscard]] StepTraffic step_traffic(const StepShape& s);
 
 // The flop estimates per unit: a list pair's contact test; a touching pair's geometry and
-// law (Hertz, Haff-Werner, Brilliantov-Poschel); a particle's floor contact, kick, drift,
+// law (Hertz, Haff-Werner, Brilliantov-Poschel); a particle's floor contact (~75 with the
+// floor's normal as a type, contact::UnitZ; ~115 with a general normal), kick, drift,
 // wrap, list bounds and floor overlap record; a side-wall candidate's height test.
 struct FlopCounts {
-  static constexpr double kListPair = 15, kTouchingPair = 157, kParticle = 192, kWallCandidate = 10;
+  static constexpr double kListPair = 15, kTouchingPair = 157, kParticle = 152, kWallCandidate = 10;
   static constexpr double kTouchingPairSqrtDiv = 12, kParticleSqrtDiv = 7;
 };
 
