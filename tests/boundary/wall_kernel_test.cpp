@@ -1,5 +1,6 @@
 // The wall loop visited through plane candidates gives, bit for bit, the forces of the
-// loop over every particle: a sphere that is no candidate cannot touch the plane.
+// loop over every particle: a sphere that is no candidate cannot touch the plane. The
+// floor with its normal as a type gives the general plane's contact.
 #include "shakebox/boundary/wall_kernel.hpp"
 
 #include <gtest/gtest.h>
