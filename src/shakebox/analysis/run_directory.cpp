@@ -44,11 +44,7 @@ double RunInfo::tray_phase(double time) const noexcept {
 }
 
 double RunInfo::time_of(std::int64_t step) const noexcept {
-  for (std::size_t k = timesteps.size(); k-- > 0;) {
-    const sim::ClockPiece& p = timesteps[k];
-    if (step >= p.first_step || k == 0) return p.start_time + static_cast<double>(step - p.first_step) * p.timestep;
-  }
-  return static_cast<double>(step) * timestep;
+  return timesteps.empty() ? static_cast<double>(step) * timestep : sim::time_of(timesteps, step);
 }
 
 RunInfo read_run_info(const std::filesystem::path& run_dir) {

@@ -19,6 +19,19 @@ struct ClockPiece {
   double timestep = 0.0;    // [s]
 };
 
+// The piece a step is in: the last one starting at or before it, the first for any step
+// before that; and the step's time [s]. pieces: non-empty, in order of first_step.
+[[nodiscard]] inline const ClockPiece& piece_of(const std::vector<ClockPiece>& pieces, std::int64_t step) noexcept {
+  for (std::size_t k = pieces.size(); k-- > 1;) {
+    if (step >= pieces[k].first_step) return pieces[k];
+  }
+  return pieces.front();
+}
+[[nodiscard]] inline double time_of(const std::vector<ClockPiece>& pieces, std::int64_t step) noexcept {
+  const ClockPiece& p = piece_of(pieces, step);
+  return p.start_time + static_cast<double>(step - p.first_step) * p.timestep;
+}
+
 class StepClock {
  public:
   // The first piece starts at step 0 and time 0; then one per change of step, at the
@@ -45,17 +58,8 @@ class StepClock {
 
   [[nodiscard]] const std::vector<ClockPiece>& pieces() const noexcept { return pieces_; }
 
-  [[nodiscard]] const ClockPiece& piece_at(std::int64_t step) const noexcept {
-    for (std::size_t k = pieces_.size(); k-- > 1;) {
-      if (step >= pieces_[k].first_step) return pieces_[k];
-    }
-    return pieces_.front();
-  }
-
-  [[nodiscard]] double time_at(std::int64_t step) const noexcept {
-    const ClockPiece& p = piece_at(step);
-    return p.start_time + static_cast<double>(step - p.first_step) * p.timestep;
-  }
+  [[nodiscard]] const ClockPiece& piece_at(std::int64_t step) const noexcept { return piece_of(pieces_, step); }
+  [[nodiscard]] double time_at(std::int64_t step) const noexcept { return time_of(pieces_, step); }
 
   // The step nearest to time t [s].
   [[nodiscard]] std::int64_t step_at(double t) const noexcept {
