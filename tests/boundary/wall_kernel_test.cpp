@@ -152,3 +152,56 @@ TEST(WallKernel, OnlyAPlaneWithNormalPlusZFacesUp) {
   p.normal = {1e-17, 0, 1};
   EXPECT_FALSE(boundary::faces_up(p));
 }
+
+// The overlap record (wall_overlap_stats, its divisions only where a sphere may set a new
+// record) is, bit for bit, OverlapStats::include over every sphere, for a floor (its
+// normal as a type) and a tilted plane, over the whole range or in pieces, from no record,
+// from one a few spheres beat, and from one none does.
+TEST(WallKernel, OverlapRecordIsTheLargestOverlapAndFractionOfAnySphere) {
+  const std::size_t n = 3001;  // odd, so that the loops' scalar remainders run too
+  core::Rng rng(11);
+  Spheres s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Radii over a factor 4: the largest fraction is not the largest overlap's sphere.
+    s.radius[i] = rng.uniform(2.5e-4, 1e-3);
+    s.x[i] = rng.uniform(0.0, 0.1);
+    s.y[i] = rng.uniform(0.0, 0.02);
+    s.z[i] = s.radius[i] * rng.uniform(0.9, 1.3);
+  }
+  const boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0),
+                              0, true};
+  boundary::Plane tilted = floor;
+  tilted.name = "tilted";
+  tilted.normal = core::Vec3{0.1, -0.05, 1.0} * (1.0 / std::sqrt(1.0 + 0.01 + 0.0025));
+  ASSERT_TRUE(boundary::faces_up(floor));
+  ASSERT_FALSE(boundary::faces_up(tilted));
+  for (const boundary::Plane& plane : {floor, tilted}) {
+    const boundary::PlaneAt at = boundary::plane_at(plane, 0.013);
+    contact::OverlapStats all;
+    std::vector<double> overlaps, fractions;
+    for (std::size_t i = 0; i < n; ++i) {
+      const core::Vec3 d{s.x[i] - at.origin.x, s.y[i] - at.origin.y, s.z[i] - at.origin.z};
+      overlaps.push_back(s.radius[i] - core::dot(d, plane.normal));
+      all.include(overlaps[i], s.radius[i]);
+      fractions.push_back(overlaps[i] / s.radius[i]);
+    }
+    std::sort(fractions.begin(), fractions.end());
+    ASSERT_GT(all.max_overlap, 0.0);
+    ASSERT_EQ(all.max_fraction, fractions.back());
+    // Records to start from: none, one the 5 highest spheres beat, one above every sphere.
+    for (const double start : {0.0, fractions[n - 6], 2.0 * fractions.back()}) {
+      contact::OverlapStats expected;
+      expected.max_fraction = start;
+      for (std::size_t i = 0; i < n; ++i) expected.include(overlaps[i], s.radius[i]);
+      for (const std::size_t piece : {n, std::size_t{37}, std::size_t{500}}) {
+        contact::OverlapStats got;
+        got.max_fraction = start;
+        for (std::size_t first = 0; first < n; first += piece) {
+          boundary::dense_overlap_stats(plane, at, s.view(), first, std::min(n, first + piece), got);
+        }
+        EXPECT_EQ(got.max_overlap, expected.max_overlap) << plane.name << " from " << start << " in " << piece;
+        EXPECT_EQ(got.max_fraction, expected.max_fraction) << plane.name << " from " << start << " in " << piece;
+      }
+    }
+  }
+}

@@ -52,7 +52,8 @@ TEST(LinkCells, TheAxisWithFewestCellsRunsFastest) {
 // adjacent() gives exactly the cells whose grid coordinates differ from the cell's by at
 // most one along every axis, with periodic axes wrapped, once each: checked against
 // every pair of cells, for grids with each axis fastest and with too few cells along a
-// periodic axis for the 27 neighbours to be distinct.
+// periodic axis for the 27 neighbours to be distinct. forward() is the half stencil the
+// list build walks: those of higher index, in adjacent()'s order (the list's row order).
 TEST(LinkCells, AdjacentCellsAreTheNeighbourhoodOnTheGrid) {
   struct Case {
     std::array<double, 3> length;
@@ -93,6 +94,12 @@ TEST(LinkCells, AdjacentCellsAreTheNeighbourhoodOnTheGrid) {
         if (near(c, d)) expected.insert(static_cast<std::uint32_t>(d));
       }
       EXPECT_EQ(got, expected) << "cell " << c;
+      std::vector<std::uint32_t> higher;
+      for (std::size_t a = 0; a < count; ++a) {
+        if (out[a] > c) higher.push_back(out[a]);
+      }
+      const auto forward = cells.forward(c);
+      EXPECT_EQ(std::vector<std::uint32_t>(forward.begin(), forward.end()), higher) << "cell " << c;
     }
   }
 }

@@ -31,10 +31,10 @@ TEST(StepTraffic, TinySystemMatchesACountByHand) {
                           + 1 * (12 + 2 * 4 + 2 * 48)  // the law: Evaluated, owner, neighbor; two PairShares written
                           + 2 * (10 * 8 + 4);      // both spheres' kinematics and material
   const double share_sums = 1 * (6 * 4 + 2 * 48);  // both entries' touching, entry, owner; both shares read
-  const double floor_record = 4 * 4 * 8;           // x, y, z, radius
+  const double floor_record = 4 * 2 * 8;           // z, radius (a floor facing +z)
   const double update = 4 * (9 * 8 * 2 + 6 * 8);   // x..wz read and written; radius, masses, x_ref.. read
   const double by_hand = contact_tests + touching + share_sums + floor_record + update;
-  EXPECT_EQ(by_hand, 1526.0);
+  EXPECT_EQ(by_hand, 1462.0);
   const sim::StepTraffic t = sim::step_traffic(tiny());
   EXPECT_DOUBLE_EQ(t.bytes, by_hand / 4);
   EXPECT_DOUBLE_EQ(t.pairs_per_particle, 0.75);

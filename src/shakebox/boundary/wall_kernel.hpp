@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -131,21 +132,47 @@ template <class Law, class Normal>
 
 // Largest overlap with a plane, absolute and relative to R, over a block: a pass of its
 // own, since a max reduction in the force loop keeps it from vectorising (even an
-// explicit `omp simd reduction` there makes the loop three times slower).
-[[gnu::noinline]] inline void wall_overlap_stats(double ox, double oy, double oz, double nx, double ny, double nz,
-                               const double* __restrict x, const double* __restrict y,
-                               const double* __restrict z, const double* __restrict radius,
-                               std::size_t first, std::size_t last, contact::OverlapStats& stats) noexcept {
-  double max_overlap = stats.max_overlap, max_fraction = stats.max_fraction;
-#pragma omp simd reduction(max : max_overlap, max_fraction)
+// explicit `omp simd reduction` there makes the loop three times slower). Normal: Vec3,
+// or contact::UnitZ for a floor, whose record then reads only z and R (the same numbers).
+// The fractions' divisions bound the loop (one vdivpd per 8 spheres was most of its
+// time), and after a call's first step they rarely set a record: the first loop asks
+// only whether a sphere may, by the sign of overlap - record R (one fused multiply-add,
+// exact in sign: overlap / R > record, rounded, needs overlap > record R), and the
+// second, with the divisions, runs only then. Maxima are exact in any order, so the
+// record is the one the divisions alone would give.
+template <class Normal>
+[[gnu::noinline]] void wall_overlap_stats(Vec3 origin, Normal normal, const double* __restrict x,
+                                          const double* __restrict y, const double* __restrict z,
+                                          const double* __restrict radius, std::size_t first,
+                                          std::size_t last, contact::OverlapStats& stats) noexcept {
+  auto overlap_of = [&](std::size_t i) {
+    return radius[i] - dot(Vec3{x[i] - origin.x, y[i] - origin.y, z[i] - origin.z}, normal);
+  };
+  const double record = stats.max_fraction;
+  double max_overlap = stats.max_overlap, above_record = -1.0;
+#pragma omp simd reduction(max : max_overlap, above_record)
   for (std::size_t i = first; i < last; ++i) {
-    const double overlap = radius[i] - ((x[i] - ox) * nx + (y[i] - oy) * ny + (z[i] - oz) * nz);
+    const double overlap = overlap_of(i);
     max_overlap = overlap > max_overlap ? overlap : max_overlap;
-    const double fraction = overlap / radius[i];
-    max_fraction = fraction > max_fraction ? fraction : max_fraction;
+    const double excess = std::fma(-record, radius[i], overlap);
+    above_record = excess > above_record ? excess : above_record;
   }
   stats.max_overlap = max_overlap;
+  if (!(above_record >= 0.0)) return;
+  double max_fraction = record;
+#pragma omp simd reduction(max : max_fraction)
+  for (std::size_t i = first; i < last; ++i) {
+    const double fraction = overlap_of(i) / radius[i];
+    max_fraction = fraction > max_fraction ? fraction : max_fraction;
+  }
   stats.max_fraction = max_fraction;
+}
+
+// The record of a dense plane, with the floor's normal as a type where it faces_up.
+inline void dense_overlap_stats(const Plane& plane, const PlaneAt& at, const contact::KinematicsView& k,
+                                std::size_t first, std::size_t last, contact::OverlapStats& stats) noexcept {
+  if (faces_up(plane)) wall_overlap_stats(at.origin, contact::UnitZ{}, k.x, k.y, k.z, k.radius, first, last, stats);
+  else wall_overlap_stats(at.origin, plane.normal, k.x, k.y, k.z, k.radius, first, last, stats);
 }
 
 // A plane touched by nearly every particle, all of one material: every particle is
@@ -156,9 +183,7 @@ void dense_wall_forces(const Law* laws, const Plane& plane, const PlaneAt& at,
                        const contact::KinematicsView& k, double timestep, std::size_t first,
                        std::size_t last, const contact::ForceView& out,
                        contact::OverlapStats& stats) noexcept {
-  const Vec3 n = plane.normal;
-  wall_overlap_stats(at.origin.x, at.origin.y, at.origin.z, n.x, n.y, n.z, k.x, k.y, k.z, k.radius, first, last,
-                     stats);
+  dense_overlap_stats(plane, at, k, first, last, stats);
   const Law& law = laws[static_cast<std::size_t>(plane.material)];
   auto loop = [&](const auto& contact) {
     dense_wall_loop(contact, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz,
@@ -210,8 +235,7 @@ void wall_forces(const Law* laws, std::size_t particle_material_count,
     const Plane& plane = planes[w];
     if (takes_dense_loop(plane, Law::has_history, particle_material_count)) {
       if (at[w].forces_in_update_pass) {
-        wall_overlap_stats(at[w].origin.x, at[w].origin.y, at[w].origin.z, plane.normal.x, plane.normal.y,
-                           plane.normal.z, k.x, k.y, k.z, k.radius, first, last, stats);
+        dense_overlap_stats(plane, at[w], k, first, last, stats);
       } else if constexpr (!Law::has_history) {
         dense_wall_forces(laws, plane, at[w], k, timestep, first, last, out, stats);
       }

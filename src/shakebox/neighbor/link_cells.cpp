@@ -28,6 +28,17 @@ LinkCells::LinkCells(const core::Box& box, double min_cell_size) : box_(box) {
     stride_[a] = stride;
     stride *= counts_[a];
   }
+  const std::size_t cells = cell_count();
+  forward_start_.reserve(cells + 1);
+  forward_start_.push_back(0);
+  std::uint32_t around[27];
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::size_t count = adjacent(c, around);
+    for (std::size_t a = 0; a < count; ++a) {
+      if (around[a] > c) forward_.push_back(around[a]);
+    }
+    forward_start_.push_back(static_cast<std::uint32_t>(forward_.size()));
+  }
 }
 
 std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) const noexcept {
@@ -62,18 +73,6 @@ std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) cons
   if (!dedupe_) return count;
   std::sort(out, out + count);
   return static_cast<std::size_t>(std::unique(out, out + count) - out);
-}
-
-std::size_t LinkCells::axis_index(double c, int axis) const noexcept {
-  if (box_.periodic[axis]) c = box_.wrap(c, axis);
-  const double f = c * inv_size_[axis];
-  const long n = static_cast<long>(counts_[axis]);
-  long i = f > 0.0 ? static_cast<long>(f) : 0;  // NaN and negatives land in cell 0
-  return static_cast<std::size_t>(std::min(i, n - 1));
-}
-
-std::size_t LinkCells::cell_of(double x, double y, double z) const noexcept {
-  return axis_index(x, 0) * stride_[0] + axis_index(y, 1) * stride_[1] + axis_index(z, 2) * stride_[2];
 }
 
 void LinkCells::bin(const double* x, const double* y, const double* z, std::size_t n,

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "shakebox/core/box.hpp"
@@ -19,12 +20,23 @@ class LinkCells {
   // min_cell_size [m]: the largest interaction range (diameter plus skin).
   LinkCells(const core::Box& box, double min_cell_size);
 
-  [[nodiscard]] std::size_t cell_of(double x, double y, double z) const noexcept;
+  // Inline: a list build bins every sphere, on one thread while the others wait, and as
+  // calls (four per sphere) the binning was 1.7 % of the twin's step.
+  [[nodiscard]] std::size_t cell_of(double x, double y, double z) const noexcept {
+    return axis_index(x, 0) * stride_[0] + axis_index(y, 1) * stride_[1] + axis_index(z, 2) * stride_[2];
+  }
   [[nodiscard]] std::size_t cell_count() const noexcept { return counts_[0] * counts_[1] * counts_[2]; }
   [[nodiscard]] const std::array<std::size_t, 3>& counts() const noexcept { return counts_; }
   // Indices of the distinct cells adjacent to (and including) cell c, in a fixed order; returns
   // their number (at most 27).
   std::size_t adjacent(std::size_t c, std::uint32_t (&out)[27]) const noexcept;
+  // The adjacent cells of higher index than c, in adjacent()'s order: a half stencil,
+  // each pair of neighbouring cells once. Kept from construction: a list build looks up
+  // nearly one cell per sphere in a dilute layer, and adjacent() there (three integer
+  // divisions and the 27-cell walk) was 3.4 % of the twin's step.
+  [[nodiscard]] std::span<const std::uint32_t> forward(std::size_t c) const noexcept {
+    return {forward_.data() + forward_start_[c], forward_.data() + forward_start_[c + 1]};
+  }
 
   // Counting sort of particles by cell: after the call, particles in cell c are
   // order[start[c]] ... order[start[c+1]-1], in ascending index order.
@@ -37,7 +49,13 @@ class LinkCells {
   static constexpr std::size_t kMaxLayers = 1;
 
  private:
-  [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept;
+  [[nodiscard]] std::size_t axis_index(double c, int axis) const noexcept {
+    if (box_.periodic[axis]) c = box_.wrap(c, axis);
+    const double f = c * inv_size_[axis];
+    const long n = static_cast<long>(counts_[axis]);
+    const long i = f > 0.0 ? static_cast<long>(f) : 0;  // NaN and negatives land in cell 0
+    return static_cast<std::size_t>(i < n - 1 ? i : n - 1);
+  }
   core::Box box_;
   std::array<std::size_t, 3> counts_{};
   // Cell index = sum of axis index x stride, the axis with the fewest cells running
@@ -47,6 +65,7 @@ class LinkCells {
   std::array<std::size_t, 3> stride_{};
   std::array<std::size_t, 3> fastest_first_{0, 1, 2};  // the axes in that order
   std::array<double, 3> inv_size_{};
+  std::vector<std::uint32_t> forward_start_, forward_;  // forward(c): CSR over the cells
   bool dedupe_ = false;  // fewer than three cells along a periodic axis: neighbour cells recur
   std::vector<std::size_t> cell_scratch_, fill_scratch_;  // reused: no allocation per build
 };

@@ -44,20 +44,12 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
   // whatever the binning history. Each pair is tested once, from the particle that
   // comes first in the order of the cells and, within a cell, of the indices (a half
   // stencil): from i, the rest of its own cell and the adjacent cells of higher index.
-  std::uint32_t adjacent[27], forward[27];
-  std::size_t count = 0;
-  std::size_t last_cell = static_cast<std::size_t>(-1);
   for (std::size_t i = first; i < last; ++i) {
-    // Particles sorted by cell come in runs of the same cell: reuse its neighbourhood.
-    if (cell_of_particle_[i] != last_cell) {
-      last_cell = cell_of_particle_[i];
-      const std::size_t all = cells.adjacent(last_cell, adjacent);
-      count = 0;
-      for (std::size_t a = 0; a < all; ++a) {
-        if (adjacent[a] > last_cell) forward[count++] = adjacent[a];
-      }
-    }
-    const std::size_t own_begin = slot_of_particle_[i] + 1, own_end = start[last_cell + 1];
+    const std::size_t cell = cell_of_particle_[i];
+    const std::span<const std::uint32_t> stencil = cells.forward(cell);
+    const std::uint32_t* forward = stencil.data();
+    const std::size_t count = stencil.size();
+    const std::size_t own_begin = slot_of_particle_[i] + 1, own_end = start[cell + 1];
     std::size_t candidates = own_end - own_begin;
     for (std::size_t a = 0; a < count; ++a) candidates += start[forward[a] + 1] - start[forward[a]];
     if (out.neighbors.size() < count_in_block + candidates) out.neighbors.resize(2 * (count_in_block + candidates));

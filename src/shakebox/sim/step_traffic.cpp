@@ -42,7 +42,7 @@ std::vector<ArrayUse> step_array_uses(std::size_t history_bytes) {
       {"pair pass", "x, y, z, v, w, radius, material; fx..tz added to", kKinematics + kMaterial + 6 * kD, 6 * kD, P::TouchingSphere, A::History},
       // Chunk pass (sim/step.cpp chunk_pass): shares, walls, update, chunk by chunk.
       {"chunk pass: share sums", "upper/lower touching, entry, owner; pair_shares (add_pair_shares; sums in the chunk's L1 buffer)", 6 * kE + 2 * kShare, 0, P::TouchingPair, A::NoHistory},
-      {"chunk pass: walls", "x, y, z, radius (floor's overlap record, wall_overlap_stats)", 4 * kD, 0, P::Particle, A::NoHistory},
+      {"chunk pass: walls", "z, radius (the floor's overlap record, wall_overlap_stats with its normal +z)", 2 * kD, 0, P::Particle, A::NoHistory},
       {"chunk pass: walls", "candidate index; x, y, z, v, w, radius, material (plane_contact)", kE + kKinematics + kMaterial, 0, P::WallCandidate, A::Always},
       {"chunk pass: walls", "wall_history; fx..tz added to (plane_contact)", h + 6 * kD, h + 6 * kD, P::WallCandidate, A::History},
       {"chunk pass: update", "x, y, z, vx, vy, vz, wx, wy, wz (read and written)", 9 * kD, 9 * kD, P::Particle, A::Always},

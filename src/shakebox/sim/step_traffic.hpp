@@ -93,10 +93,12 @@ struct StepTraffic {
 // The flop estimates per unit: a list pair's contact test; a touching pair's geometry and
 // law (Hertz, Haff-Werner, Brilliantov-Poschel); a particle's floor contact (~75 with the
 // floor's normal as a type, contact::UnitZ; ~115 with a general normal), kick, drift,
-// wrap, list bounds and floor overlap record; a side-wall candidate's height test.
+// wrap, list bounds and the floor's overlap record (~4 with its normal as a type; its
+// division only where a sphere may set a record, rarely after a call's first step); a
+// side-wall candidate's height test.
 struct FlopCounts {
-  static constexpr double kListPair = 15, kTouchingPair = 157, kParticle = 152, kWallCandidate = 10;
-  static constexpr double kTouchingPairSqrtDiv = 12, kParticleSqrtDiv = 7;
+  static constexpr double kListPair = 15, kTouchingPair = 157, kParticle = 145, kWallCandidate = 10;
+  static constexpr double kTouchingPairSqrtDiv = 12, kParticleSqrtDiv = 6;
 };
 
 }  // namespace shakebox::sim
