@@ -15,6 +15,7 @@
 
 #include "shakebox/core/snapshot.hpp"
 #include "shakebox/io/h5md.hpp"
+#include "shakebox/io/json.hpp"
 #include "../same_bits.hpp"
 #include "../cli_runner.hpp"
 
@@ -67,6 +68,20 @@ TEST(Resume, InterruptedAndResumedRunEqualsUninterruptedBitForBit) {
   EXPECT_TRUE(same_bits(a.z, b.z));
   EXPECT_TRUE(same_bits(a.vx, b.vx));
   EXPECT_TRUE(same_bits(a.wy, b.wy));
+  // The summary counts every part's steps, and says which part its rate is of.
+  auto number = [](const shakebox::io::Json& j, std::string_view object, std::string_view key) {
+    const shakebox::io::Json* o = object.empty() ? &j : j.find(object);
+    const shakebox::io::Json* v = o == nullptr ? nullptr : o->find(key);
+    return v != nullptr && v->is_number() ? v->as_number() : -1.0;
+  };
+  const auto sw = shakebox::io::Json::parse(shakebox::test::slurp(whole / "summary.json"));
+  const auto sp = shakebox::io::Json::parse(shakebox::test::slurp(parts / "summary.json"));
+  EXPECT_EQ(number(sp, "", "steps"), number(sw, "", "steps"));
+  EXPECT_EQ(number(sw, "part", "first_step"), 0.0);
+  EXPECT_EQ(number(sw, "part", "steps"), number(sw, "", "steps"));
+  EXPECT_GT(number(sp, "part", "first_step"), 0.0);
+  EXPECT_EQ(number(sp, "part", "first_step") + number(sp, "part", "steps"), number(sp, "", "steps"));
+  EXPECT_GT(number(sp, "part", "loop_seconds"), 0.0);
   fs::remove_all(base);
 }
 

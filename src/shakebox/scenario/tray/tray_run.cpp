@@ -452,13 +452,21 @@ RunResult run_loop(Session& session, sim::Simulation& sim, std::chrono::steady_c
   summary["phase_seconds"]["pair_contacts"] = t.pairs;
   summary["phase_seconds"]["wall_contacts"] = t.walls;
   summary["phase_seconds"]["run_loop_total"] = loop_time;
+  // A resumed run's wall time, steps and phases count every part; its rate and loop time
+  // only this one (a part can share the machine with other work; rates compare per part).
+  summary["part"]["first_step"] = static_cast<double>(first_step);
+  summary["part"]["steps"] = static_cast<double>(sim.step() - first_step);
+  summary["part"]["loop_seconds"] = loop_time;
   io::write_text_atomic(o.out_dir / "summary.json", summary.dump());
   if (result.interrupted) {
     log.always("stopped by " + result.message);
   } else if (result.ok) {
+    const std::string rate = format("%.3g particle-steps/s", result.particle_steps_per_second);
     log.line(format("done: %g steps, %.4g s simulated in %.4g s wall", static_cast<double>(result.steps),
                     result.simulated_time, result.wall_time) +
-             format(", %.3g particle-steps/s", result.particle_steps_per_second));
+             (first_step == 0 ? ", " + rate
+                              : format(" (all parts); this part: %g steps at ", static_cast<double>(sim.step() - first_step)) +
+                                    rate));
   } else {
     log.always("stopped: " + result.message + " (the last good snapshot is kept)");
   }
