@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <vector>
 
@@ -100,6 +101,60 @@ TEST(LinkCells, AdjacentCellsAreTheNeighbourhoodOnTheGrid) {
       }
       const auto forward = cells.forward(c);
       EXPECT_EQ(std::vector<std::uint32_t>(forward.begin(), forward.end()), higher) << "cell " << c;
+    }
+  }
+}
+
+// bin() is a stable counting sort by cell (each cell's spheres in ascending index), and
+// the binning in blocks (count_block, offsets, place_block: threads sharing a list build)
+// gives the same order and starts for any split, with each block's slots where its
+// spheres landed.
+TEST(LinkCells, BinningInBlocksIsTheWholeBinningForAnySplit) {
+  const core::Box box = tray_box();
+  neighbor::LinkCells cells(box, 2.5e-3);
+  const std::size_t n = 3001;
+  std::vector<double> x(n), y(n), z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Spread by a fixed sequence over the box, some outside it along the periodic x
+    // (wrapped) and above its single layer (clamped).
+    x[i] = std::fmod(0.6180339887 * static_cast<double>(i), 1.0) * 0.5 - 0.05;
+    y[i] = std::fmod(0.7548776662 * static_cast<double>(i), 1.0) * 0.02;
+    z[i] = std::fmod(0.5698402910 * static_cast<double>(i), 1.0) * 0.12;
+  }
+  std::vector<std::size_t> order, start;
+  cells.bin(x.data(), y.data(), z.data(), n, order, start);
+  ASSERT_EQ(start.size(), cells.cell_count() + 1);
+  ASSERT_EQ(start.back(), n);
+  std::vector<bool> seen(n, false);
+  for (std::size_t c = 0; c < cells.cell_count(); ++c) {
+    for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
+      const std::size_t i = order[k];
+      ASSERT_FALSE(seen[i]);
+      seen[i] = true;
+      EXPECT_EQ(cells.cell_of(x[i], y[i], z[i]), c);
+      if (k > start[c]) EXPECT_LT(order[k - 1], i) << "cell " << c;
+    }
+  }
+  const std::vector<std::vector<std::size_t>> splits = {{0, n}, {0, 1, n}, {0, 1234, 2000, n}, {0, n, n}, {0, 0, 17, n}};
+  for (const auto& split : splits) {
+    std::vector<neighbor::BinBlock> blocks(split.size() - 1);
+    std::vector<neighbor::BinBlock*> in_order;
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      cells.count_block(x.data(), y.data(), z.data(), split[b], split[b + 1], blocks[b]);
+      in_order.push_back(&blocks[b]);
+    }
+    std::vector<std::size_t> order_b, start_b;
+    cells.offsets(in_order, n, order_b, start_b);
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      neighbor::LinkCells::place_block(split[b], split[b + 1], blocks[b], order_b);
+    }
+    EXPECT_EQ(order_b, order) << blocks.size() << " blocks";
+    EXPECT_EQ(start_b, start) << blocks.size() << " blocks";
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      for (std::size_t i = split[b]; i < split[b + 1]; ++i) {
+        EXPECT_EQ(order[blocks[b].slot[i - split[b]]], i);
+        EXPECT_EQ(blocks[b].cell[i - split[b]], cells.cell_of(x[i], y[i], z[i]));
+      }
     }
   }
 }

@@ -77,19 +77,48 @@ std::size_t LinkCells::adjacent(std::size_t cell, std::uint32_t (&out)[27]) cons
 
 void LinkCells::bin(const double* x, const double* y, const double* z, std::size_t n,
                     std::vector<std::size_t>& order, std::vector<std::size_t>& start) {
-  const std::size_t cells = cell_count();
-  start.assign(cells + 1, 0);
-  std::vector<std::size_t>& cell = cell_scratch_;
-  cell.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = cell_of(x[i], y[i], z[i]);
-    ++start[cell[i] + 1];
+  count_block(x, y, z, 0, n, whole_);
+  BinBlock* const one[] = {&whole_};
+  offsets(one, n, order, start);
+  place_block(0, n, whole_, order);
+}
+
+void LinkCells::count_block(const double* x, const double* y, const double* z, std::size_t first,
+                            std::size_t last, BinBlock& block) const {
+  block.cell.resize(last - first);
+  block.next.assign(cell_count(), 0);
+  for (std::size_t i = first; i < last; ++i) {
+    const std::size_t c = cell_of(x[i], y[i], z[i]);
+    block.cell[i - first] = c;
+    ++block.next[c];
   }
-  for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+}
+
+void LinkCells::offsets(std::span<BinBlock* const> blocks, std::size_t n, std::vector<std::size_t>& order,
+                        std::vector<std::size_t>& start) const {
+  const std::size_t cells = cell_count();
+  start.resize(cells + 1);
   order.resize(n);
-  std::vector<std::size_t>& fill = fill_scratch_;
-  fill.assign(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
+  std::size_t at = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    start[c] = at;
+    for (BinBlock* b : blocks) {
+      const std::size_t count = b->next[c];
+      b->next[c] = at;  // the block's first slot in cell c
+      at += count;
+    }
+  }
+  start[cells] = at;
+}
+
+void LinkCells::place_block(std::size_t first, std::size_t last, BinBlock& block,
+                            std::vector<std::size_t>& order) {
+  block.slot.resize(last - first);
+  for (std::size_t i = first; i < last; ++i) {
+    const std::size_t k = block.next[block.cell[i - first]]++;
+    order[k] = i;
+    block.slot[i - first] = k;
+  }
 }
 
 }  // namespace shakebox::neighbor

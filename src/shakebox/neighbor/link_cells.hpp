@@ -15,6 +15,14 @@
 
 namespace shakebox::neighbor {
 
+// One block's share of a binning (LinkCells::count_block ... place_block): its spheres'
+// cells and, once placed, their slots in the order; per cell their count, then where its
+// next sphere goes.
+struct BinBlock {
+  std::vector<std::size_t> cell, slot;
+  std::vector<std::size_t> next;
+};
+
 class LinkCells {
  public:
   // min_cell_size [m]: the largest interaction range (diameter plus skin).
@@ -42,6 +50,15 @@ class LinkCells {
   // order[start[c]] ... order[start[c+1]-1], in ascending index order.
   void bin(const double* x, const double* y, const double* z, std::size_t n,
            std::vector<std::size_t>& order, std::vector<std::size_t>& start);
+  // bin() in parts, so that threads share it and the result is bin()'s for any split:
+  // count_block for blocks [first, last) covering 0..n in order, in parallel; offsets
+  // once, with the blocks in that order (a cell's spheres from earlier blocks first, so
+  // ascending); place_block for each block, in parallel (each writes its own slots).
+  void count_block(const double* x, const double* y, const double* z, std::size_t first, std::size_t last,
+                   BinBlock& block) const;
+  void offsets(std::span<BinBlock* const> blocks, std::size_t n, std::vector<std::size_t>& order,
+               std::vector<std::size_t>& start) const;
+  static void place_block(std::size_t first, std::size_t last, BinBlock& block, std::vector<std::size_t>& order);
 
   // One z layer: a submonolayer's spheres all lie within a cell's height of the floor,
   // and the rare jumping sphere costs less in their column than 18 mostly empty cells
@@ -67,7 +84,7 @@ class LinkCells {
   std::array<double, 3> inv_size_{};
   std::vector<std::uint32_t> forward_start_, forward_;  // forward(c): CSR over the cells
   bool dedupe_ = false;  // fewer than three cells along a periodic axis: neighbour cells recur
-  std::vector<std::size_t> cell_scratch_, fill_scratch_;  // reused: no allocation per build
+  BinBlock whole_;  // bin()'s one block, reused: no allocation per build
 };
 
 }  // namespace shakebox::neighbor

@@ -5,10 +5,19 @@
 
 namespace shakebox::neighbor {
 
-void VerletList::index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
-                             std::size_t n) {
+void VerletList::size_cells(std::size_t n) {
   cell_of_particle_.resize(n);
   slot_of_particle_.resize(n);
+}
+
+void VerletList::index_block(std::size_t first, const BinBlock& block) noexcept {
+  std::copy(block.cell.begin(), block.cell.end(), cell_of_particle_.begin() + static_cast<std::ptrdiff_t>(first));
+  std::copy(block.slot.begin(), block.slot.end(), slot_of_particle_.begin() + static_cast<std::ptrdiff_t>(first));
+}
+
+void VerletList::index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
+                             std::size_t n) {
+  size_cells(n);
   for (std::size_t c = 0; c + 1 < start.size(); ++c) {
     for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
       cell_of_particle_[order[k]] = c;

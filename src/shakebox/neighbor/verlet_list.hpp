@@ -56,6 +56,10 @@ class VerletList {
   // entry, and its lower entry written as the upper one is placed.
   void index_cells(const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
                    std::size_t n);
+  // index_cells from a binning in blocks (LinkCells::place_block): size_cells once, then
+  // index_block for each block, in parallel.
+  void size_cells(std::size_t n);
+  void index_block(std::size_t first, const BinBlock& block) noexcept;
   void collect_rows(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
                     const double* z, const double* radius, double skin,
                     const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,

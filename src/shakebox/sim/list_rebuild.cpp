@@ -1,7 +1,8 @@
-// The neighbour list's build in the parts of VerletList's (thesis 3.5.1, link cells and a
-// Verlet skin): begin and size on one thread, rows, place and carry on every thread for
-// its block, end on one thread. A build every sort_every-th time also sorts the particles
-// by cell, and contact springs are carried over to the new list by partner.
+// The neighbour list's build in the parts of LinkCells' binning and VerletList's (thesis
+// 3.5.1, link cells and a Verlet skin): count and bin, rows, place and carry on every
+// thread for its block; begin, sort, size and end on one thread. A build every
+// sort_every-th time also sorts the particles by cell, and contact springs are carried
+// over to the new list by partner.
 #include "shakebox/sim/simulation.hpp"
 
 #include <algorithm>
@@ -12,7 +13,10 @@ namespace shakebox::sim {
 void Simulation::rebuild_list() {
   if (slots_.empty()) slots_.resize(1);
   const std::size_t n = p_.size();
-  rebuild_begin();
+  rebuild_count(slots_[0], 0, n);
+  rebuild_begin(1);
+  rebuild_bin(slots_[0], 0, n);
+  if (sorted_) rebuild_sort();
   rebuild_rows(slots_[0], 0, n);
   rebuild_size(1);
   rebuild_place(slots_[0], 0, n);
@@ -20,36 +24,50 @@ void Simulation::rebuild_list() {
   rebuild_end(time());
 }
 
-void Simulation::rebuild_begin() {
+void Simulation::rebuild_count(ThreadSlot& slot, std::size_t first, std::size_t last) {
+  cells_.count_block(p_.x.data(), p_.y.data(), p_.z.data(), first, last, slot.bin);
+}
+
+void Simulation::rebuild_begin(int team) {
   const std::size_t n = p_.size();
-  cells_.bin(p_.x.data(), p_.y.data(), p_.z.data(), n, bin_order_, bin_start_);
+  bin_blocks_.clear();  // reused: no allocation per build
+  for (int t = 0; t < team; ++t) bin_blocks_.push_back(&slots_[static_cast<std::size_t>(t)].bin);
+  cells_.offsets(bin_blocks_, n, bin_order_, bin_start_);
   sorted_ = settings_.sort_every > 0 && list_builds_ % settings_.sort_every == 0;
-  if (sorted_) {
-    sort_order_ = bin_order_;
-    p_.permute(sort_order_);
-    auto permute_array = [&](core::ParticleArray<double>& a) {
-      if (a.empty()) return;
-      permute_scratch_.resize(n);
-      for (std::size_t k = 0; k < n; ++k) permute_scratch_[k] = a[sort_order_[k]];
-      a.swap(permute_scratch_);
-    };
-    permute_array(law_vx_);
-    permute_array(law_vy_);
-    permute_array(law_vz_);
-    visit_history(laws_, [&](auto& t) {
-      t.new_history = t.wall_history;
-      for (std::size_t w = 0; w < planes_.size(); ++w) {
-        for (std::size_t k = 0; k < n; ++k) t.wall_history[w * n + k] = t.new_history[w * n + sort_order_[k]];
-      }
-    });
-    std::iota(bin_order_.begin(), bin_order_.end(), std::size_t{0});
-  }
   // The old list is kept only to carry contact springs over; swapping reuses its storage.
   if (has_history_) std::swap(old_list_, list_);
-  list_.index_cells(bin_order_, bin_start_, n);
+  list_.size_cells(n);
   x_ref_.resize(n);
   y_ref_.resize(n);
   z_ref_.resize(n);
+}
+
+void Simulation::rebuild_bin(ThreadSlot& slot, std::size_t first, std::size_t last) {
+  neighbor::LinkCells::place_block(first, last, slot.bin, bin_order_);
+  if (!sorted_) list_.index_block(first, slot.bin);  // a sort renumbers the spheres (rebuild_sort)
+}
+
+void Simulation::rebuild_sort() {
+  const std::size_t n = p_.size();
+  sort_order_ = bin_order_;
+  p_.permute(sort_order_);
+  auto permute_array = [&](core::ParticleArray<double>& a) {
+    if (a.empty()) return;
+    permute_scratch_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) permute_scratch_[k] = a[sort_order_[k]];
+    a.swap(permute_scratch_);
+  };
+  permute_array(law_vx_);
+  permute_array(law_vy_);
+  permute_array(law_vz_);
+  visit_history(laws_, [&](auto& t) {
+    t.new_history = t.wall_history;
+    for (std::size_t w = 0; w < planes_.size(); ++w) {
+      for (std::size_t k = 0; k < n; ++k) t.wall_history[w * n + k] = t.new_history[w * n + sort_order_[k]];
+    }
+  });
+  std::iota(bin_order_.begin(), bin_order_.end(), std::size_t{0});
+  list_.index_cells(bin_order_, bin_start_, n);
 }
 
 void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last) {

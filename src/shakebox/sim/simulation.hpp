@@ -120,6 +120,7 @@ class Simulation {
     contact::OverlapStats overlaps;
     std::vector<std::uint32_t> touching;  // pair kernel scratch (laws with history)
     contact::PairScratch pairs;           // pair kernel scratch (laws without)
+    neighbor::BinBlock bin;               // this block's share of a list build's binning
     neighbor::VerletRows rows;            // this block's rows of a list build
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
     std::vector<std::size_t> split;  // this thread's copy of the blocks' boundaries
@@ -182,10 +183,14 @@ class Simulation {
   // The planes at time t and their candidates among particles [first, last).
   void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
   void track_planes(double list_time);
-  // The list build in the parts of VerletList's: begin and size on one thread, rows,
-  // place and carry on every thread for its block, end on one thread once all are done.
+  // The list build in the parts of LinkCells' binning and VerletList's: count, bin, rows,
+  // place and carry on every thread for its block; begin, sort (every sort_every-th
+  // build), size and end on one thread once all blocks are done with the part before.
   void rebuild_list();
-  void rebuild_begin();
+  void rebuild_count(ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_begin(int team);
+  void rebuild_bin(ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_sort();
   void rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last);
   void rebuild_size(int team);
   void rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last);
@@ -215,6 +220,7 @@ class Simulation {
   bool sorted_ = false;                  // the current build sorted the particles
   neighbor::VerletList old_list_;        // the list before the build (contact history)
   std::vector<ThreadSlot> slots_;
+  std::vector<neighbor::BinBlock*> bin_blocks_;    // the blocks' binnings, in block order, for a build
   std::vector<neighbor::VerletRows*> block_rows_;  // the blocks' rows, in block order, for a build
   std::vector<std::size_t> split_;  // the blocks' boundaries the last call ended with
   SpinBarrier step_barrier_;

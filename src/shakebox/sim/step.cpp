@@ -214,8 +214,16 @@ template <class Law>
 
 [[gnu::always_inline]] inline void Simulation::rebuild_in_blocks(Block& b, double next_time) {
   for (double& c : b.slot.moved.shift) c = 0.0;
-  if (b.tid == 0) rebuild_begin();
+  rebuild_count(b.slot, b.first, b.last);
   step_barrier_.wait();
+  if (b.tid == 0) rebuild_begin(b.team);
+  step_barrier_.wait();
+  rebuild_bin(b.slot, b.first, b.last);
+  step_barrier_.wait();
+  if (sorted_) {
+    if (b.tid == 0) rebuild_sort();
+    step_barrier_.wait();
+  }
   rebuild_rows(b.slot, b.first, b.last);
   step_barrier_.wait();
   if (b.tid == 0) rebuild_size(b.team);

@@ -50,8 +50,8 @@ std::vector<ArrayUse> step_array_uses(std::size_t history_bytes) {
       {"chunk pass: update", "fx..tz read and cleared (forces in the particle arrays)", 6 * kD, 6 * kD, P::Particle, A::History},
       {"chunk pass: update", "law_vx, law_vy, law_vz (read by the floor, written)", 3 * kD, 3 * kD, P::Particle, A::Thesis},
       // The list build (sim/list_rebuild.cpp), amortised over the steps between builds.
-      {"list build", "x, y, z; cell scratch written and read; order written (LinkCells::bin)", 3 * kD + kIndex, 2 * kIndex, P::BuildParticle, A::Always},
-      {"list build", "order; cell_of_particle_, slot_of_particle_ written (index_cells)", kIndex, 2 * kIndex, P::BuildParticle, A::Always},
+      {"list build", "x, y, z; the block's cells written and read; order, the block's slots written (LinkCells::count_block, place_block)", 3 * kD + kIndex, 3 * kIndex, P::BuildParticle, A::Always},
+      {"list build", "the block's cells and slots; cell_of_particle_, slot_of_particle_ written (index_block)", 2 * kIndex, 2 * kIndex, P::BuildParticle, A::Always},
       {"list build", "cell_of_particle_, slot_of_particle_, order, x, y, z, radius, partner_count; row_end written (collect_rows)", 3 * kIndex + 4 * kD + kE, 2 * kE + kIndex, P::BuildParticle, A::Always},
       {"list build", "rows.neighbors written (collect_rows)", 0, kE, P::BuildPair, A::Always},
       {"list build", "row counts, row_end, partner_count; offsets written (arrange)", 10 * kIndex + 2 * kE, 9 * kIndex, P::BuildParticle, A::Always},
