@@ -174,3 +174,81 @@ TEST(PairForcesOnce, SharesSummedChunkByChunkIntoOwnBuffersGiveTheSameBits) {
   EXPECT_EQ(whole.ty, chunked.ty);
   EXPECT_EQ(whole.tz, chunked.tz);
 }
+
+namespace {
+// pair_forces_once in blocks, each block keeping its scratch over the calls, one per
+// reach (the pair pass's selection kept or made anew between them); the last call's forces.
+Forces once_with_reaches(const Packing& p, const std::vector<std::size_t>& bounds,
+                         const std::vector<contact::ListReach>& reaches, std::size_t* tested = nullptr) {
+  const std::size_t n = p.x.size();
+  Forces f(n);
+  const Law law = reference_law();
+  std::vector<contact::PairShare> shares(p.list.entries());
+  if (tested != nullptr) *tested = 0;
+  for (std::size_t b = 0; b + 1 < bounds.size(); ++b) {
+    contact::PairScratch scratch;
+    for (const contact::ListReach& reach : reaches) {
+      contact::OverlapStats stats;
+      contact::pair_forces_once(&law, 1, p.view(), p.box, p.list, 1e-6, bounds[b], bounds[b + 1], shares.data(),
+                                scratch, f.view(), stats, false, reach);
+    }
+    if (tested != nullptr) {
+      *tested += scratch.near_build >= 0 ? scratch.near_count
+                                         : p.list.upper_begin(bounds[b + 1]) - p.list.upper_begin(bounds[b]);
+    }
+  }
+  return f;
+}
+}  // namespace
+
+// The pair pass tests only the entries, upper and lower, whose pair's gap at the list
+// build does not exceed how far the spheres may have come closer since
+// (contact::select_near): the forces are
+// those of testing every entry, bit for bit, with the spheres moved by up to half the
+// skin, in one block and in uneven ones, with the selection kept while the reach stays
+// within it and made anew when it grows past it. With a reach that is too small for how
+// far they moved, contacts are missed: the check has the power to see a wrong selection.
+TEST(PairForcesOnce, TestingOnlyEntriesThatMayTouchGivesTheSameBits) {
+  Packing p = crowded(400, 23);
+  const std::size_t n = p.x.size();
+  const double skin = 2e-4;  // crowded()'s
+  core::Rng rng(5);
+  std::vector<double> dx(n), dy(n), dz(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    dx[i] = rng.uniform(-1.0, 1.0);
+    dy[i] = rng.uniform(-1.0, 1.0);
+    dz[i] = rng.uniform(-1.0, 1.0);
+  }
+  const std::vector<double> x0 = p.x, y0 = p.y, z0 = p.z;
+  std::size_t entries = p.list.upper_begin(n), skipped_somewhere = 0;
+  for (const double moved : {0.0, skin / 16, skin / 4}) {
+    // Every sphere moved by at most `moved` in each coordinate: |d_i - d_j| <= 2 sqrt(3) moved.
+    for (std::size_t i = 0; i < n; ++i) {
+      p.x[i] = x0[i] + moved * dx[i];
+      p.y[i] = y0[i] + moved * dy[i];
+      p.z[i] = z0[i] + moved * dz[i];
+    }
+    const double reach = 2.0 * std::sqrt(3.0) * moved;
+    const Forces all = once_in_blocks(p, {0, n});
+    for (const auto& bounds : {std::vector<std::size_t>{0, n}, std::vector<std::size_t>{0, 1, 133, 134, 290, n}}) {
+      std::size_t tested = 0;
+      // A selection for no reach (the spheres where the list was built), made anew for
+      // the whole reach, then kept for the same reach.
+      const Forces near =
+          once_with_reaches(p, bounds, {{0.0, 0.0, 1}, {reach, skin / 16, 1}, {reach, skin / 16, 1}}, &tested);
+      EXPECT_EQ(near.fx, all.fx) << moved;
+      EXPECT_EQ(near.fy, all.fy) << moved;
+      EXPECT_EQ(near.fz, all.fz) << moved;
+      EXPECT_EQ(near.tx, all.tx) << moved;
+      EXPECT_EQ(near.ty, all.ty) << moved;
+      EXPECT_EQ(near.tz, all.tz) << moved;
+      EXPECT_LE(tested, entries);
+      skipped_somewhere += entries - tested;
+    }
+    if (moved > 0.0) {
+      const Forces blind = once_with_reaches(p, {0, n}, {{0.0, 0.0, 1}});
+      EXPECT_NE(blind.fx, all.fx) << "moving by " << moved << " made no contact a zero reach misses";
+    }
+  }
+  EXPECT_GT(skipped_somewhere, 0u) << "no entry was skipped: the selection was not exercised";
+}

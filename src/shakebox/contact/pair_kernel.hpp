@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "shakebox/contact/contact_geometry.hpp"
@@ -42,6 +43,22 @@ std::size_t touching_upper(const double* __restrict x, const double* __restrict 
                            std::size_t u1, std::uint8_t* __restrict flags,
                            std::uint32_t* __restrict touching) noexcept;
 
+// The same over the selected positions near[0 .. count) only (select_near), whose flags
+// it writes; the others' flags stay as the selection left them, zero.
+std::size_t touching_upper_near(const double* __restrict x, const double* __restrict y,
+                                const double* __restrict z, const double* __restrict radius,
+                                const neighbor::VerletList& list, const core::Box& box, std::size_t u0,
+                                const std::uint32_t* __restrict near, std::size_t count,
+                                std::uint8_t* __restrict flags, std::uint32_t* __restrict touching) noexcept;
+
+// Selects the entries of rows [first, last) whose pair's gap at the list build
+// (VerletList::measure_gaps) is at most threshold, upper ones into scratch.near and lower
+// ones into scratch.near_lower, and zeroes the block's flags. A pair whose gap exceeds the
+// largest relative displacement since the build cannot touch: its test would say so, so
+// the selection changes no result.
+void select_near(const neighbor::VerletList& list, std::size_t first, std::size_t last, double threshold,
+                 std::int64_t build, PairScratch& scratch);
+
 // Positions l0 .. l1 of the lower entries of rows [first, last) in contact: for partners
 // in [first, last) from the flags touching_upper left for their upper entries (u0: the
 // position of the rows' first upper entry), else tested.
@@ -51,6 +68,14 @@ std::size_t touching_lower(const double* __restrict x, const double* __restrict 
                            std::size_t last, std::size_t l0, std::size_t l1,
                            const std::uint8_t* __restrict flags, std::size_t u0,
                            std::uint32_t* __restrict touching) noexcept;
+
+// The same over the selected lower positions near[0 .. count) only (select_near).
+std::size_t touching_lower_near(const double* __restrict x, const double* __restrict y,
+                                const double* __restrict z, const double* __restrict radius,
+                                const neighbor::VerletList& list, const core::Box& box, std::size_t first,
+                                std::size_t last, const std::uint32_t* __restrict near, std::size_t count,
+                                const std::uint8_t* __restrict flags, std::size_t u0,
+                                std::uint32_t* __restrict touching) noexcept;
 
 inline void clear_forces(const ForceView& out, std::size_t first, std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
@@ -124,11 +149,13 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
 // its lower entries', in row order: the same order whatever the blocks, and every share
 // comes from the one evaluation loop below, so the sums are bit-identical for any thread
 // count.
+// reach: how far the spheres may have come closer since the list build; with a finite
+// one only the upper entries that may touch are tested (select_near), the same result.
 template <class Law>
 void pair_shares_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
                       std::size_t first, std::size_t last, PairShare* shares, PairScratch& scratch,
-                      OverlapStats& stats) {
+                      OverlapStats& stats, const ListReach& reach = {}) {
   scratch.upper_count = scratch.lower_count = 0;
   if (first >= last) return;
   const std::size_t u0 = list.upper_begin(first), u1 = list.upper_begin(last);
@@ -137,10 +164,22 @@ void pair_shares_once(const Law* laws, std::size_t material_count, const Kinemat
   if (scratch.lower_touching.size() < l1 - l0) scratch.lower_touching.resize(l1 - l0);
   if (scratch.upper_flags.size() < u1 - u0) scratch.upper_flags.resize(u1 - u0);
   std::uint8_t* flags = scratch.upper_flags.data();
-  const std::size_t nu =
-      touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
-  const std::size_t nl = touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, u0,
-                                        scratch.lower_touching.data());
+  std::size_t nu = 0, nl = 0;
+  if (reach.reach < std::numeric_limits<double>::infinity()) {
+    if (scratch.near_build != reach.build || scratch.near_first != first || scratch.near_last != last ||
+        reach.reach > scratch.near_threshold) {
+      select_near(list, first, last, reach.reach + reach.slack, reach.build, scratch);
+    }
+    nu = touching_upper_near(k.x, k.y, k.z, k.radius, list, box, u0, scratch.near.data(), scratch.near_count,
+                             flags, scratch.upper_touching.data());
+    nl = touching_lower_near(k.x, k.y, k.z, k.radius, list, box, first, last, scratch.near_lower.data(),
+                             scratch.near_lower_count, flags, u0, scratch.lower_touching.data());
+  } else {
+    nu = touching_upper(k.x, k.y, k.z, k.radius, list, box, u0, u1, flags, scratch.upper_touching.data());
+    nl = touching_lower(k.x, k.y, k.z, k.radius, list, box, first, last, l0, l1, flags, u0,
+                        scratch.lower_touching.data());
+    scratch.near_build = -1;  // every flag written: a selection must start again
+  }
   scratch.upper_count = nu;
   scratch.lower_count = nl;
   // The pairs to evaluate, each from its upper entry, with where its two shares go:
@@ -184,9 +223,9 @@ template <class Law>
 void pair_forces_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
                       std::size_t first, std::size_t last, PairShare* shares, PairScratch& scratch,
-                      const ForceView& out, OverlapStats& stats, bool accumulate) {
+                      const ForceView& out, OverlapStats& stats, bool accumulate, const ListReach& reach = {}) {
   if (!accumulate) clear_forces(out, first, last);
-  pair_shares_once(laws, material_count, k, box, list, timestep, first, last, shares, scratch, stats);
+  pair_shares_once(laws, material_count, k, box, list, timestep, first, last, shares, scratch, stats, reach);
   if (first < last) add_pair_shares(list, shares, scratch, first, last, out);
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "shakebox/core/guarded_allocator.hpp"
@@ -32,6 +33,25 @@ struct PairScratch {
   // on two threads.
   core::GuardedVector<std::uint8_t> upper_flags;
   core::GuardedVector<Evaluated> evaluated;
+  // The block's entries that may touch (select_near): upper and lower positions whose
+  // pair's gap at the build is at most near_threshold, ascending; the flags of the other
+  // upper entries stay zero. Kept while the list (near_build), the block (near_first,
+  // near_last) and the threshold hold.
+  core::GuardedVector<std::uint32_t> near, near_lower;
+  std::size_t near_count = 0, near_lower_count = 0, near_first = 0, near_last = 0;
+  double near_threshold = 0.0;  // [m]
+  std::int64_t near_build = -1;  // -1: no selection (the flags were written for every entry)
+};
+
+// How far two spheres may have come closer since the list build, for the pair loops'
+// selection: reach bounds |d_i - d_j| (DisplacementBounds::relative_squared, its root);
+// the selection takes gaps up to reach + slack, so that it lasts while reach grows by
+// slack. build: which of the list's builds the bound is for. Infinite reach: every
+// entry is tested.
+struct ListReach {
+  double reach = std::numeric_limits<double>::infinity();  // [m]
+  double slack = 0.0;                                        // [m]
+  std::int64_t build = -1;
 };
 
 }  // namespace shakebox::contact

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace shakebox::neighbor {
 
@@ -95,6 +96,7 @@ void VerletList::resize(std::size_t n, std::size_t entries) {
   upper_offsets_[n] = entries / 2;
   upper_.resize(entries / 2);
   lower_.resize(entries / 2);
+  upper_gap_.resize(entries / 2);
 }
 
 void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) {
@@ -159,6 +161,20 @@ void VerletList::place_rows(VerletRows& rows, std::size_t first) noexcept {
   }
 }
 
+void VerletList::measure_gaps(const core::Box& box, const double* x, const double* y, const double* z,
+                              const double* radius, std::size_t first, std::size_t last) noexcept {
+  for (std::size_t i = first; i < last; ++i) {
+    for (std::size_t u = upper_offsets_[i]; u < upper_offsets_[i + 1]; ++u) {
+      const std::uint32_t j = upper_.neighbor[u];
+      const double dx = box.minimum_image(x[i] - x[j], 0), dy = box.minimum_image(y[i] - y[j], 1),
+                   dz = box.minimum_image(z[i] - z[j], 2);
+      const double contact = radius[i] + radius[j];
+      const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - contact - 1e-6 * contact;
+      upper_gap_[u] = std::nextafter(static_cast<float>(gap), -std::numeric_limits<float>::infinity());
+    }
+  }
+}
+
 void VerletList::link_mirrors(std::size_t first, std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
     for (std::size_t e = offsets_[i]; e < offsets_[i + 1]; ++e) {
@@ -203,6 +219,7 @@ void VerletList::assign(std::vector<std::size_t> offsets, std::vector<std::uint3
     }
   }
   link_mirrors(0, n);
+  std::fill(upper_gap_.begin(), upper_gap_.end(), -std::numeric_limits<float>::infinity());
 }
 
 void VerletList::build(const LinkCells& cells, const core::Box& box, const double* x, const double* y,
@@ -213,6 +230,7 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
   collect_rows(cells, box, x, y, z, radius, skin, order, start, 0, n, rows);
   arrange({&rows}, n);
   place_rows(rows, 0);
+  measure_gaps(box, x, y, z, radius, 0, n);
 }
 
 }  // namespace shakebox::neighbor

@@ -68,6 +68,14 @@ class VerletList {
   // Writes the block's upper entries and, in other rows too, their mirrors: slots no
   // other block writes.
   void place_rows(VerletRows& rows, std::size_t first) noexcept;
+  // The gap of each upper entry of rows [first, last) at the build: its distance less
+  // R_i + R_j, from the positions the list was built from, rounded down (less 1e-6 of
+  // R_i + R_j, then to the float below). Two spheres whose gap exceeds the largest
+  // relative displacement since the build (DisplacementBounds) cannot touch, so the pair
+  // loops may skip their test (contact::select_near). Once per block, after place_rows.
+  void measure_gaps(const core::Box& box, const double* x, const double* y, const double* z,
+                    const double* radius, std::size_t first, std::size_t last) noexcept;
+  [[nodiscard]] const float* upper_gaps() const noexcept { return upper_gap_.data(); }
 
   [[nodiscard]] std::size_t begin(std::size_t i) const noexcept { return offsets_[i]; }
   [[nodiscard]] std::size_t end(std::size_t i) const noexcept { return offsets_[i + 1]; }
@@ -115,6 +123,7 @@ class VerletList {
   std::vector<std::size_t> upper_offsets_{0};
   ListHalf upper_, lower_;
   std::vector<std::uint32_t> mirror_;
+  std::vector<float> upper_gap_;  // [m] measure_gaps; -inf (always tested) for a list taken by assign
   std::vector<std::uint32_t> upper_position_;  // of each upper entry, among the upper ones (assign)
   std::vector<std::size_t> cell_of_particle_, slot_of_particle_;  // scratch, reused between builds
 };

@@ -150,6 +150,7 @@ class Simulation {
     std::size_t first, last;  // the block's particles [first, last)
     bool balancing;           // the blocks follow the threads' measured times
     PhaseClock clock;
+    contact::ListReach reach;  // for the next pair pass: how far spheres came closer since the build
     void lap(double& total) { if (tid == 0) clock.lap(total); }  // thread 0's phase timers
   };
 
@@ -175,7 +176,8 @@ class Simulation {
   // shares_only (laws without history): the pairs' shares, summed later chunk by chunk.
   template <class Law>
   void pair_phase(LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
-                  contact::OverlapStats& stats, bool accumulate = false, bool shares_only = false);
+                  contact::OverlapStats& stats, bool accumulate = false, bool shares_only = false,
+                  const contact::ListReach& reach = {});
   template <class Law>
   void wall_phase(LawTables<Law>& laws, const std::vector<boundary::PlaneAt>& at,
                   std::size_t first, std::size_t last, contact::OverlapStats& stats,

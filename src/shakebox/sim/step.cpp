@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "shakebox/boundary/wall_kernel.hpp"
 #include "shakebox/contact/pair_kernel.hpp"
@@ -129,13 +130,14 @@ template <class Law>
   if (tid == 0) step_barrier_.reset(team);
 #pragma omp barrier
   const auto t = static_cast<std::size_t>(tid);
-  return Block{tid, team, slot, slot.split[t], slot.split[t + 1], team > 1 && plan.balance_every > 0, PhaseClock{}};
+  return Block{tid, team, slot, slot.split[t], slot.split[t + 1], team > 1 && plan.balance_every > 0, PhaseClock{},
+               contact::ListReach{}};
 }
 
 template <class Law>
 [[gnu::always_inline]] inline void Simulation::pair_pass(LawTables<Law>& laws, Block& b, const StepFlags& f) {
   const BusyClock clock(f.timed);
-  pair_phase(laws, b.first, b.last, b.slot, b.slot.overlaps, true, f.chunk_forces);
+  pair_phase(laws, b.first, b.last, b.slot, b.slot.overlaps, true, f.chunk_forces, b.reach);
   clock.add_to(b.slot.busy);
   b.lap(b.slot.timing.phases.pairs);
 }
@@ -206,9 +208,13 @@ template <class Law>
   for (int t = 0; t < b.team; ++t) all.merge(slots_[static_cast<std::size_t>(t)].moved);
   // Every thread decides alike and keeps the shift for its own next pass (merge reads the
   // other fields only); a new list starts from zero displacement.
-  const bool used_up = all.relative_squared() >= settings_.skin * settings_.skin ||
+  const double relative_squared = all.relative_squared();
+  const bool used_up = relative_squared >= settings_.skin * settings_.skin ||
                        plane_candidates_.exhausted(all, planes_.data(), next_time);
   all.centre(b.slot.moved.shift);
+  // A sixteenth of the skin beyond the reach: the pair pass's selection lasts while the
+  // reach grows by that much, some 16 selections in a list's life.
+  b.reach = {std::sqrt(relative_squared), settings_.skin / 16.0, list_builds_};
   return used_up;
 }
 
@@ -237,6 +243,7 @@ template <class Law>
   }
   if (b.tid == 0) rebuild_end(next_time);
   step_barrier_.wait();
+  b.reach = {0.0, settings_.skin / 16.0, list_builds_};  // the spheres stand where the list was built
   b.lap(b.slot.timing.phases.neighbor);
 }
 
@@ -274,11 +281,12 @@ template <class Law>
 // The kernels, called for one law type on a range of particles.
 template <class Law>
 void Simulation::pair_phase(LawTables<Law>& laws, std::size_t first, std::size_t last, ThreadSlot& slot,
-                            contact::OverlapStats& stats, bool accumulate, bool shares_only) {
+                            contact::OverlapStats& stats, bool accumulate, bool shares_only,
+                            const contact::ListReach& reach) {
   if constexpr (!Law::has_history) {
     if (shares_only) {
       contact::pair_shares_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
-                                settings_.timestep, first, last, pair_shares_.data(), slot.pairs, stats);
+                                settings_.timestep, first, last, pair_shares_.data(), slot.pairs, stats, reach);
       return;
     }
   }
@@ -288,7 +296,7 @@ void Simulation::pair_phase(LawTables<Law>& laws, std::size_t first, std::size_t
   } else {
     contact::pair_forces_once(laws.pair.data(), particle_material_count_, law_view(), box_, list_,
                               settings_.timestep, first, last, pair_shares_.data(), slot.pairs, force_view(), stats,
-                              accumulate);
+                              accumulate, reach);
   }
 }
 

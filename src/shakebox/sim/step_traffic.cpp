@@ -12,6 +12,7 @@ namespace {
 constexpr double kD = sizeof(double);                // particle arrays
 constexpr double kE = sizeof(std::uint32_t);         // list entries, touching lists, candidates
 constexpr double kFlag = sizeof(std::uint8_t);       // PairScratch::upper_flags
+constexpr double kGap = sizeof(float);               // VerletList::upper_gaps
 constexpr double kShare = sizeof(contact::PairShare);
 constexpr double kEvaluated = sizeof(contact::PairScratch::Evaluated);
 constexpr double kIndex = sizeof(std::size_t);       // bin order, cell and row offsets
@@ -27,6 +28,8 @@ std::vector<ArrayUse> step_array_uses(std::size_t history_bytes) {
   using A = Applies;
   return {
       // Pair pass, laws without history (contact::pair_shares_once).
+      // At most: in the step the upper entries' test runs over those that may touch
+      // (contact::select_near), a share of the list that grows from the build to the next.
       {"pair pass", "upper.owner, upper.neighbor; upper_flags written (touching_upper)", 2 * kE, kFlag, P::ListPair, A::NoHistory},
       {"pair pass", "x, y, z, radius (touching_upper)", 4 * kD, 0, P::Particle, A::NoHistory},
       {"pair pass", "lower.neighbor, lower.other, upper_flags (touching_lower)", 2 * kE + kFlag, 0, P::ListPair, A::NoHistory},
@@ -57,6 +60,8 @@ std::vector<ArrayUse> step_array_uses(std::size_t history_bytes) {
       {"list build", "row counts, row_end, partner_count; offsets written (arrange)", 10 * kIndex + 2 * kE, 9 * kIndex, P::BuildParticle, A::Always},
       {"list build", "offsets_, upper_offsets_, lower_next, x, y, z; x_ref, y_ref, z_ref written (place_rows)", 3 * kIndex + 3 * kD, kIndex + 3 * kD, P::BuildParticle, A::Always},
       {"list build", "rows.neighbors; neighbors_, owners_, mirror_ of both entries, upper_ and lower_ halves written (place_rows)", kE, 6 * kE + 8 * kE, P::BuildPair, A::Always},
+      {"list build", "upper_offsets_, x, y, z, radius (measure_gaps)", kIndex + 4 * kD, 0, P::BuildParticle, A::NoHistory},
+      {"list build", "upper.neighbor; upper_gap_ written (measure_gaps)", kE, kGap, P::BuildPair, A::NoHistory},
       {"list build", "x_ref, y_ref, z_ref, radius (PlaneCandidates::build)", 4 * kD, 0, P::BuildPlaneParticle, A::Always},
       {"list build", "new_history written; old rows probed (rebuild_carry, one probe per entry)", 2 * (2 * kE + kIndex + h), 2 * h, P::BuildPair, A::History},
       {"list build", "18 particle arrays, id, material, order per array (Particles::permute)", 18 * kD + kId + kMaterial + 20 * kIndex, 18 * kD + kId + kMaterial, P::SortParticle, A::Always},
