@@ -150,7 +150,7 @@ void pair_forces(const Law* laws, std::size_t material_count, const KinematicsVi
 // comes from the one evaluation loop below, so the sums are bit-identical for any thread
 // count.
 // reach: how far the spheres may have come closer since the list build; with a finite
-// one only the upper entries that may touch are tested (select_near), the same result.
+// one only the entries that may touch are tested (select_near), the same result.
 template <class Law>
 void pair_shares_once(const Law* laws, std::size_t material_count, const KinematicsView& k,
                       const core::Box& box, const neighbor::VerletList& list, double timestep,
