@@ -86,7 +86,8 @@ void Simulation::rebuild_size(int team) {
 
 void Simulation::rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last) {
   list_.place_rows(slot.rows, first);
-  list_.measure_gaps(box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(), first, last);
+  // Laws with history test every entry (pair_forces): no gaps needed.
+  if (!has_history_) list_.measure_gaps(box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(), first, last);
   std::copy(p_.x.begin() + first, p_.x.begin() + last, x_ref_.begin() + first);
   std::copy(p_.y.begin() + first, p_.y.begin() + last, y_ref_.begin() + first);
   std::copy(p_.z.begin() + first, p_.z.begin() + last, z_ref_.begin() + first);

@@ -168,6 +168,11 @@ class Simulation {
   void balance_blocks(Block& b, const StepFlags& f);
   // next_time: when the positions the step has just reached are next evaluated [s].
   [[nodiscard]] bool list_used_up(Block& b, double next_time);
+  // The pair pass's reach [m] for the present list, with a sixteenth of the skin beyond
+  // it: the selection lasts while the reach grows by that much, some 16 in a list's life.
+  [[nodiscard]] contact::ListReach list_reach(double reach) const noexcept {
+    return {reach, settings_.skin / 16.0, list_builds_};
+  }
   void rebuild_in_blocks(Block& b, double next_time);
   template <class Law>
   void last_forces(LawTables<Law>& laws, Block& b, const StepPlan& plan);

@@ -212,9 +212,7 @@ template <class Law>
   const bool used_up = relative_squared >= settings_.skin * settings_.skin ||
                        plane_candidates_.exhausted(all, planes_.data(), next_time);
   all.centre(b.slot.moved.shift);
-  // A sixteenth of the skin beyond the reach: the pair pass's selection lasts while the
-  // reach grows by that much, some 16 selections in a list's life.
-  b.reach = {std::sqrt(relative_squared), settings_.skin / 16.0, list_builds_};
+  b.reach = list_reach(std::sqrt(relative_squared));
   return used_up;
 }
 
@@ -243,7 +241,7 @@ template <class Law>
   }
   if (b.tid == 0) rebuild_end(next_time);
   step_barrier_.wait();
-  b.reach = {0.0, settings_.skin / 16.0, list_builds_};  // the spheres stand where the list was built
+  b.reach = list_reach(0.0);  // the spheres stand where the list was built
   b.lap(b.slot.timing.phases.neighbor);
 }
 
