@@ -95,3 +95,43 @@ TEST(PlaneCandidates, AWallShakenAlongItsNormalCountsItsOwnDisplacement) {
   EXPECT_TRUE(c.exhausted(still, &wall, t1));
   EXPECT_FALSE(c.exhausted(still, &wall, t0));
 }
+
+// Threads find the candidates in blocks (collect, then gather in block order): any split,
+// with the blocks collected in any order, gives build()'s lists, ascending.
+TEST(PlaneCandidates, CollectedInBlocksAreTheWholeCandidatesForAnySplit) {
+  const double skin = 2e-4, r = 5e-4;
+  const std::size_t n = 2001;
+  std::vector<double> x(n), y(n), z(n, r), radius(n, r);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = std::fmod(0.6180339887 * static_cast<double>(i), 1.0) * 0.02;
+    y[i] = std::fmod(0.7548776662 * static_cast<double>(i), 1.0) * 0.01;
+  }
+  boundary::Plane end_wall = side_wall_y0();
+  end_wall.normal = {1.0, 0.0, 0.0};  // shaken along its normal: its shift at t counts
+  boundary::Plane far_wall = side_wall_y0();
+  far_wall.origin = {0.0, 0.01, 0.0};
+  far_wall.normal = {0.0, -1.0, 0.0};
+  const std::vector<boundary::Plane> planes{side_wall_y0(), end_wall, far_wall};
+  const std::vector<bool> tracked{true, true, false};
+  const double t = 0.013;  // the end wall 1.3 cm along its normal
+  boundary::PlaneCandidates whole;
+  whole.build(planes.data(), planes.size(), tracked, x.data(), y.data(), z.data(), radius.data(), n, skin, t);
+  ASSERT_GT(whole.of(0).size(), 10u);
+  ASSERT_GT(whole.of(1).size(), 10u);
+  const std::vector<std::vector<std::size_t>> splits = {{0, n}, {0, 1, 1000, 1001, n}, {0, 0, 77, n}};
+  for (const auto& split : splits) {
+    std::vector<boundary::CandidateBlock> blocks(split.size() - 1);
+    for (std::size_t b = blocks.size(); b-- > 0;) {
+      boundary::PlaneCandidates::collect(planes.data(), planes.size(), tracked, x.data(), y.data(), z.data(),
+                                         radius.data(), split[b], split[b + 1], skin, t, blocks[b]);
+    }
+    std::vector<const boundary::CandidateBlock*> in_order;
+    for (const auto& b : blocks) in_order.push_back(&b);
+    boundary::PlaneCandidates parts;
+    parts.gather(planes.data(), planes.size(), tracked, in_order, skin, t);
+    for (std::size_t w = 0; w < planes.size(); ++w) {
+      EXPECT_EQ(parts.tracked(w), whole.tracked(w)) << w;
+      EXPECT_EQ(parts.of(w), whole.of(w)) << "plane " << w << ", " << blocks.size() << " blocks";
+    }
+  }
+}

@@ -106,9 +106,9 @@ TEST(LinkCells, AdjacentCellsAreTheNeighbourhoodOnTheGrid) {
 }
 
 // bin() is a stable counting sort by cell (each cell's spheres in ascending index), and
-// the binning in blocks (count_block, offsets, place_block: threads sharing a list build)
-// gives the same order and starts for any split, with each block's slots where its
-// spheres landed.
+// the binning in blocks (count_block, offsets or its parts sum_cells and start_cells,
+// place_block: threads sharing a list build) gives the same order and starts for any
+// split, with each block's slots where its spheres landed.
 TEST(LinkCells, BinningInBlocksIsTheWholeBinningForAnySplit) {
   const core::Box box = tray_box();
   neighbor::LinkCells cells(box, 2.5e-3);
@@ -132,7 +132,9 @@ TEST(LinkCells, BinningInBlocksIsTheWholeBinningForAnySplit) {
       ASSERT_FALSE(seen[i]);
       seen[i] = true;
       EXPECT_EQ(cells.cell_of(x[i], y[i], z[i]), c);
-      if (k > start[c]) EXPECT_LT(order[k - 1], i) << "cell " << c;
+      if (k > start[c]) {
+        EXPECT_LT(order[k - 1], i) << "cell " << c;
+      }
     }
   }
   const std::vector<std::vector<std::size_t>> splits = {{0, n}, {0, 1, n}, {0, 1234, 2000, n}, {0, n, n}, {0, 0, 17, n}};
@@ -144,7 +146,15 @@ TEST(LinkCells, BinningInBlocksIsTheWholeBinningForAnySplit) {
       in_order.push_back(&blocks[b]);
     }
     std::vector<std::size_t> order_b, start_b;
-    cells.offsets(in_order, n, order_b, start_b);
+    if (blocks.size() < 3) {
+      cells.offsets(in_order, n, order_b, start_b);
+    } else {
+      // offsets in its parts, each in the reverse of block order: threads finish them in any order.
+      start_b.resize(cells.cell_count() + 1);
+      order_b.resize(n);
+      for (std::size_t b = blocks.size(); b-- > 0;) cells.sum_cells(in_order, b);
+      for (std::size_t b = blocks.size(); b-- > 0;) cells.start_cells(in_order, b, start_b);
+    }
     for (std::size_t b = 0; b < blocks.size(); ++b) {
       neighbor::LinkCells::place_block(split[b], split[b + 1], blocks[b], order_b);
     }

@@ -145,7 +145,8 @@ TEST(DisplacementBounds, NeverBelowTheLargestRelativeDisplacement) {
   EXPECT_EQ(carried.relative_squared(), 0.0);
 }
 
-// Threads build the list in blocks (collect_rows, arrange, place_rows): any split must give
+// Threads build the list in blocks (collect_rows; arrange as count_rows, offset_rows and
+// size_entries; place_rows): any split must give
 // exactly the list built at once, entry for entry, so that force sums keep their order.
 TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   core::Box box;
@@ -170,7 +171,10 @@ TEST(VerletList, BuiltInBlocksEqualsBuiltAtOnce) {
   }
   std::vector<neighbor::VerletRows*> parts;
   for (auto& part : rows) parts.push_back(&part);
-  blocks.arrange(parts, n);
+  // arrange in its parts, each in the reverse of block order: threads finish them in any order.
+  for (std::size_t b = 4; b-- > 0;) blocks.count_rows(parts, b);
+  for (std::size_t b = 4; b-- > 0;) blocks.offset_rows(parts, b);
+  blocks.size_entries(parts);
   for (std::size_t b = 0; b < 4; ++b) blocks.place_rows(rows[b], bounds[b]);
   ASSERT_GT(whole.entries(), n);
   EXPECT_EQ(blocks.offsets(), whole.offsets());

@@ -49,9 +49,9 @@ TEST(StepTraffic, ListBuildIsAmortisedOverItsInterval) {
   s.steps_per_build = 10;
   s.builds_per_sort = 0;  // no sort
   // Per particle: binning 32 read 24 written; index_block 16 + 16; collect_rows 60 + 16;
-  // arrange 88 + 72; place_rows 48 + 32; measure_gaps 40. Per pair: collect_rows 4,
-  // place_rows 4 + 56, measure_gaps 4 + 4.
-  const double per_build = 4 * (56 + 32 + 76 + 160 + 80 + 40) + 3 * (4 + 60 + 8);
+  // count_rows and offset_rows 48 + 48; place_rows 48 + 32; measure_gaps 40. Per pair:
+  // collect_rows 4, place_rows 4 + 56, measure_gaps 4 + 4.
+  const double per_build = 4 * (56 + 32 + 76 + 96 + 80 + 40) + 3 * (4 + 60 + 8);
   EXPECT_NEAR(sim::step_traffic(s).bytes - sim::step_traffic(tiny()).bytes, per_build / 10 / 4, 1e-12);
 }
 

@@ -28,6 +28,31 @@ bool PlaneCandidates::can_track(const boundary::Plane& plane) noexcept {
 void PlaneCandidates::build(const boundary::Plane* planes, std::size_t plane_count,
                             const std::vector<bool>& tracked, const double* x, const double* y,
                             const double* z, const double* radius, std::size_t n, double skin, double time) {
+  collect(planes, plane_count, tracked, x, y, z, radius, 0, n, skin, time, whole_);
+  const CandidateBlock* const one[] = {&whole_};
+  gather(planes, plane_count, tracked, one, skin, time);
+}
+
+void PlaneCandidates::collect(const boundary::Plane* planes, std::size_t plane_count,
+                              const std::vector<bool>& tracked, const double* x, const double* y,
+                              const double* z, const double* radius, std::size_t first, std::size_t last,
+                              double skin, double time, CandidateBlock& out) {
+  out.of.resize(plane_count);
+  for (std::size_t w = 0; w < plane_count; ++w) {
+    std::vector<std::uint32_t>& c = out.of[w];
+    c.clear();
+    if (w >= tracked.size() || !tracked[w]) continue;
+    const core::Vec3 o = planes[w].origin + normal_shift(planes[w], time), nn = planes[w].normal;
+    for (std::size_t i = first; i < last; ++i) {
+      const double height = (x[i] - o.x) * nn.x + (y[i] - o.y) * nn.y + (z[i] - o.z) * nn.z;
+      if (height < radius[i] + skin) c.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+}
+
+void PlaneCandidates::gather(const boundary::Plane* planes, std::size_t plane_count,
+                             const std::vector<bool>& tracked, std::span<const CandidateBlock* const> blocks,
+                             double skin, double time) {
   lists_.resize(plane_count);
   tracked_ = tracked;
   tracked_.resize(plane_count, false);
@@ -35,15 +60,11 @@ void PlaneCandidates::build(const boundary::Plane* planes, std::size_t plane_cou
   shifts_.resize(plane_count);
   skin_ = skin;
   for (std::size_t w = 0; w < plane_count; ++w) {
-    lists_[w].clear();
     normals_[w] = planes[w].normal;
     shifts_[w] = normal_shift(planes[w], time);
-    if (!tracked_[w]) continue;
-    const core::Vec3 o = planes[w].origin + shifts_[w], nn = planes[w].normal;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double height = (x[i] - o.x) * nn.x + (y[i] - o.y) * nn.y + (z[i] - o.z) * nn.z;
-      if (height < radius[i] + skin) lists_[w].push_back(static_cast<std::uint32_t>(i));
-    }
+    std::vector<std::uint32_t>& list = lists_[w];
+    list.clear();
+    for (const CandidateBlock* b : blocks) list.insert(list.end(), b->of[w].begin(), b->of[w].end());
   }
 }
 

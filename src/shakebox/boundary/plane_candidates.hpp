@@ -12,12 +12,18 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "shakebox/boundary/plane.hpp"
 #include "shakebox/neighbor/verlet_list.hpp"
 
 namespace shakebox::boundary {
+
+// A block of spheres' candidates of every plane (PlaneCandidates::collect).
+struct CandidateBlock {
+  std::vector<std::vector<std::uint32_t>> of;  // per plane, ascending
+};
 
 class PlaneCandidates {
  public:
@@ -26,6 +32,14 @@ class PlaneCandidates {
   void build(const boundary::Plane* planes, std::size_t plane_count, const std::vector<bool>& tracked,
              const double* x, const double* y, const double* z, const double* radius,
              std::size_t n, double skin, double time);
+  // build() in parts, so that threads share it: collect for blocks [first, last) covering
+  // 0..n in order, in parallel; gather once, with the blocks in that order. On one thread,
+  // while the others waited, the twin's four walls' candidates were 1 % of its two-thread step.
+  static void collect(const boundary::Plane* planes, std::size_t plane_count, const std::vector<bool>& tracked,
+                      const double* x, const double* y, const double* z, const double* radius,
+                      std::size_t first, std::size_t last, double skin, double time, CandidateBlock& out);
+  void gather(const boundary::Plane* planes, std::size_t plane_count, const std::vector<bool>& tracked,
+              std::span<const CandidateBlock* const> blocks, double skin, double time);
 
   // At rest, moving within itself, or shaken (a bounded motion along any direction).
   [[nodiscard]] static bool can_track(const boundary::Plane& plane) noexcept;
@@ -46,6 +60,7 @@ class PlaneCandidates {
   std::vector<core::Vec3> normals_;
   std::vector<core::Vec3> shifts_;  // a plane moving along its normal: its displacement at the build [m]
   double skin_ = 0.0;
+  CandidateBlock whole_;  // build()'s one block, reused: no allocation per build
 };
 
 }  // namespace shakebox::boundary

@@ -3,8 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace shakebox::neighbor {
+
+namespace {
+// Block b's share of the cells, [first, last).
+std::pair<std::size_t, std::size_t> cell_share(std::size_t cells, std::size_t blocks, std::size_t b) noexcept {
+  return {cells * b / blocks, cells * (b + 1) / blocks};
+}
+}  // namespace
 
 LinkCells::LinkCells(const core::Box& box, double min_cell_size) : box_(box) {
   if (!(min_cell_size > 0.0)) throw std::invalid_argument("link cells: cell size must be positive");
@@ -96,11 +104,28 @@ void LinkCells::count_block(const double* x, const double* y, const double* z, s
 
 void LinkCells::offsets(std::span<BinBlock* const> blocks, std::size_t n, std::vector<std::size_t>& order,
                         std::vector<std::size_t>& start) const {
-  const std::size_t cells = cell_count();
-  start.resize(cells + 1);
+  start.resize(cell_count() + 1);
   order.resize(n);
-  std::size_t at = 0;
-  for (std::size_t c = 0; c < cells; ++c) {
+  for (std::size_t b = 0; b < blocks.size(); ++b) sum_cells(blocks, b);
+  for (std::size_t b = 0; b < blocks.size(); ++b) start_cells(blocks, b, start);
+}
+
+void LinkCells::sum_cells(std::span<BinBlock* const> blocks, std::size_t block) const noexcept {
+  const auto [first, last] = cell_share(cell_count(), blocks.size(), block);
+  std::size_t count = 0;
+  for (const BinBlock* b : blocks) {
+    for (std::size_t c = first; c < last; ++c) count += b->next[c];
+  }
+  blocks[block]->share_count = count;
+}
+
+void LinkCells::start_cells(std::span<BinBlock* const> blocks, std::size_t block,
+                            std::vector<std::size_t>& start) const noexcept {
+  const std::size_t cells = cell_count();
+  const auto [first, last] = cell_share(cells, blocks.size(), block);
+  std::size_t at = 0;  // the spheres in the cells below this share
+  for (std::size_t b = 0; b < block; ++b) at += blocks[b]->share_count;
+  for (std::size_t c = first; c < last; ++c) {
     start[c] = at;
     for (BinBlock* b : blocks) {
       const std::size_t count = b->next[c];
@@ -108,7 +133,7 @@ void LinkCells::offsets(std::span<BinBlock* const> blocks, std::size_t n, std::v
       at += count;
     }
   }
-  start[cells] = at;
+  if (block + 1 == blocks.size()) start[cells] = at;
 }
 
 void LinkCells::place_block(std::size_t first, std::size_t last, BinBlock& block,

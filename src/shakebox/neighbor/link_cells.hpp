@@ -21,6 +21,7 @@ namespace shakebox::neighbor {
 struct BinBlock {
   std::vector<std::size_t> cell, slot;
   std::vector<std::size_t> next;
+  std::size_t share_count = 0;  // sum_cells: the spheres of every block in this block's share of the cells
 };
 
 class LinkCells {
@@ -58,6 +59,12 @@ class LinkCells {
                    BinBlock& block) const;
   void offsets(std::span<BinBlock* const> blocks, std::size_t n, std::vector<std::size_t>& order,
                std::vector<std::size_t>& start) const;
+  // offsets in parts, each block b taking the b-th of blocks.size() equal shares of the
+  // cells: sum_cells for each block, in parallel; then, with start sized cell_count() + 1,
+  // start_cells for each, in parallel. On one thread, while the others waited, offsets
+  // was 1.3 % of the twin's two-thread step (some 6000 cells, nearly all a line apart).
+  void sum_cells(std::span<BinBlock* const> blocks, std::size_t block) const noexcept;
+  void start_cells(std::span<BinBlock* const> blocks, std::size_t block, std::vector<std::size_t>& start) const noexcept;
   static void place_block(std::size_t first, std::size_t last, BinBlock& block, std::vector<std::size_t>& order);
 
   // One z layer: a submonolayer's spheres all lie within a cell's height of the floor,

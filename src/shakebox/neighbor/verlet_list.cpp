@@ -6,9 +6,22 @@
 
 namespace shakebox::neighbor {
 
+namespace {
+// The first row of block b.
+std::size_t first_row(std::span<VerletRows* const> blocks, std::size_t block) noexcept {
+  std::size_t first = 0;
+  for (std::size_t b = 0; b < block; ++b) first += blocks[b]->row_end.size();
+  return first;
+}
+}  // namespace
+
 void VerletList::size_cells(std::size_t n) {
   cell_of_particle_.resize(n);
   slot_of_particle_.resize(n);
+  upper_count_.resize(n);
+  lower_count_.resize(n);
+  offsets_.resize(n + 1);
+  upper_offsets_.resize(n + 1);
 }
 
 void VerletList::index_block(std::size_t first, const BinBlock& block) noexcept {
@@ -87,49 +100,72 @@ void VerletList::collect_rows_in(const LinkCells& cells, const core::Box& box, c
 
 void VerletList::resize(std::size_t n, std::size_t entries) {
   offsets_.resize(n + 1);
-  offsets_[n] = entries;
+  upper_offsets_.resize(n + 1);
+  resize_entries(entries);
+}
+
+void VerletList::resize_entries(std::size_t entries) {
+  offsets_.back() = entries;
   neighbors_.resize(entries);
   owners_.resize(entries);
   mirror_.resize(entries);
   // Each pair has one upper and one lower entry.
-  upper_offsets_.resize(n + 1);
-  upper_offsets_[n] = entries / 2;
+  upper_offsets_.back() = entries / 2;
   upper_.resize(entries / 2);
   lower_.resize(entries / 2);
   upper_gap_.resize(entries / 2);
 }
 
-void VerletList::arrange(const std::vector<VerletRows*>& blocks, std::size_t n) {
-  // Row lengths: the upper entries each block collected for its rows, and the lower
-  // entries every block's upper entries make in the partners' rows.
-  std::vector<std::size_t>& upper = upper_count_;
-  std::vector<std::size_t>& lower = lower_count_;
-  upper.assign(n, 0);
-  lower.assign(n, 0);
-  std::size_t i = 0;
+void VerletList::arrange(std::span<VerletRows* const> blocks) {
+  for (std::size_t b = 0; b < blocks.size(); ++b) count_rows(blocks, b);
+  for (std::size_t b = 0; b < blocks.size(); ++b) offset_rows(blocks, b);
+  size_entries(blocks);
+}
+
+void VerletList::count_rows(std::span<VerletRows* const> blocks, std::size_t block) {
+  // Row lengths: the upper entries the block collected for its rows, and the lower
+  // entries every block's upper entries make in them.
+  VerletRows& own = *blocks[block];
+  const std::size_t first = first_row(blocks, block), rows = own.row_end.size();
+  std::size_t* __restrict upper = upper_count_.data() + first;
+  std::size_t* __restrict lower = lower_count_.data() + first;
+  for (std::size_t k = 0; k < rows; ++k) upper[k] = own.row_end[k] - (k == 0 ? 0 : own.row_end[k - 1]);
+  std::fill(lower, lower + rows, std::size_t{0});
   for (const VerletRows* b : blocks) {
-    for (std::size_t k = 0; k < b->row_end.size(); ++k, ++i) {
-      upper[i] = b->row_end[k] - (k == 0 ? 0 : b->row_end[k - 1]);
-    }
-    for (std::size_t j = 0; j < n; ++j) lower[j] += b->partner_count[j];
+    const std::uint32_t* partners = b->partner_count.data() + first;
+    for (std::size_t k = 0; k < rows; ++k) lower[k] += partners[k];
   }
-  std::size_t entries = 0;
-  for (std::size_t r = 0; r < n; ++r) entries += upper[r] + lower[r];
-  resize(n, entries);
-  std::size_t e = 0, u = 0;
-  for (std::size_t r = 0; r < n; ++r) {
+  own.row_uppers = own.entries();
+  own.row_entries = own.row_uppers;
+  for (std::size_t k = 0; k < rows; ++k) own.row_entries += lower[k];
+  own.lower_next.resize(own.partner_count.size());  // written by every block (offset_rows)
+}
+
+void VerletList::offset_rows(std::span<VerletRows* const> blocks, std::size_t block) noexcept {
+  const std::size_t first = first_row(blocks, block), last = first + blocks[block]->row_end.size();
+  std::size_t e = 0, u = 0;  // the entries of the rows below this block's, all and upper
+  for (std::size_t b = 0; b < block; ++b) {
+    e += blocks[b]->row_entries;
+    u += blocks[b]->row_uppers;
+  }
+  for (std::size_t r = first; r < last; ++r) {
     offsets_[r] = e;
     upper_offsets_[r] = u;
-    e += upper[r] + lower[r];
-    u += upper[r];
+    // Within row r's lower part, the blocks' entries in block order: ascending partners.
+    std::size_t next = e + upper_count_[r];
+    for (VerletRows* b : blocks) {
+      b->lower_next[r] = next;
+      next += b->partner_count[r];
+    }
+    e += upper_count_[r] + lower_count_[r];
+    u += upper_count_[r];
   }
-  // Within row j's lower part, the blocks' entries in block order: ascending partners.
-  std::vector<std::size_t>& next = lower_count_;  // the lower counts are used up
-  for (std::size_t r = 0; r < n; ++r) next[r] = offsets_[r] + upper[r];
-  for (VerletRows* b : blocks) {
-    b->lower_next.assign(next.begin(), next.end());
-    for (std::size_t j = 0; j < n; ++j) next[j] += b->partner_count[j];
-  }
+}
+
+void VerletList::size_entries(std::span<VerletRows* const> blocks) {
+  std::size_t entries = 0;
+  for (const VerletRows* b : blocks) entries += b->row_entries;
+  resize_entries(entries);
 }
 
 void VerletList::place_rows(VerletRows& rows, std::size_t first) noexcept {
@@ -228,7 +264,8 @@ void VerletList::build(const LinkCells& cells, const core::Box& box, const doubl
   index_cells(order, start, n);
   VerletRows rows;
   collect_rows(cells, box, x, y, z, radius, skin, order, start, 0, n, rows);
-  arrange({&rows}, n);
+  VerletRows* const one[] = {&rows};
+  arrange(one);
   place_rows(rows, 0);
   measure_gaps(box, x, y, z, radius, 0, n);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "shakebox/core/box.hpp"
@@ -21,6 +22,7 @@ struct VerletRows {
   std::vector<std::size_t> row_end;      // cumulative entry count after each particle of the block
   std::vector<std::uint32_t> partner_count;  // per particle j: this block's entries with partner j
   std::vector<std::size_t> lower_next;       // per particle j: where this block's next (j, i) goes
+  std::size_t row_entries = 0, row_uppers = 0;  // count_rows: the entries of the block's rows, all and upper
   [[nodiscard]] std::size_t entries() const noexcept { return row_end.empty() ? 0 : row_end.back(); }
 };
 
@@ -64,7 +66,13 @@ class VerletList {
                     const double* z, const double* radius, double skin,
                     const std::vector<std::size_t>& order, const std::vector<std::size_t>& start,
                     std::size_t first, std::size_t last, VerletRows& out) const;
-  void arrange(const std::vector<VerletRows*>& blocks, std::size_t n);
+  void arrange(std::span<VerletRows* const> blocks);
+  // arrange in parts, block b being rows of blocks[b]: count_rows for each block, in
+  // parallel; then offset_rows for each, in parallel, and size_entries once. On one
+  // thread, while the others waited, arrange was 1.3 % of the twin's two-thread step.
+  void count_rows(std::span<VerletRows* const> blocks, std::size_t block);
+  void offset_rows(std::span<VerletRows* const> blocks, std::size_t block) noexcept;
+  void size_entries(std::span<VerletRows* const> blocks);
   // Writes the block's upper entries and, in other rows too, their mirrors: slots no
   // other block writes.
   void place_rows(VerletRows& rows, std::size_t first) noexcept;
@@ -108,6 +116,7 @@ class VerletList {
 
  private:
   void resize(std::size_t n, std::size_t entries);
+  void resize_entries(std::size_t entries);
   // Each entry's mirror for rows [first, last), found by search (a list taken as saved).
   void link_mirrors(std::size_t first, std::size_t last) noexcept;
   template <bool kPeriodicX, bool kPeriodicY, bool kPeriodicZ>
@@ -117,7 +126,7 @@ class VerletList {
                        std::size_t first, std::size_t last, VerletRows& out) const;
 
   std::vector<std::size_t> offsets_{0};
-  std::vector<std::size_t> upper_count_, lower_count_;  // arrange's scratch, reused between builds
+  std::vector<std::size_t> upper_count_, lower_count_;  // each row's entries (count_rows), reused between builds
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint32_t> owners_;
   std::vector<std::size_t> upper_offsets_{0};

@@ -1,6 +1,7 @@
 // The neighbour list's build in the parts of LinkCells' binning and VerletList's (thesis
-// 3.5.1, link cells and a Verlet skin): count and bin, rows, place and carry on every
-// thread for its block; begin, sort, size and end on one thread. A build every
+// 3.5.1, link cells and a Verlet skin): count, the cells' sums and starts, bin, rows,
+// their counts and offsets, place (with the planes' candidates) and carry on every thread
+// for its block; begin, sort, size and end on one thread. A build every
 // sort_every-th time also sorts the particles by cell, and contact springs are carried
 // over to the new list by partner.
 #include "shakebox/sim/simulation.hpp"
@@ -12,27 +13,43 @@ namespace shakebox::sim {
 
 void Simulation::rebuild_list() {
   if (slots_.empty()) slots_.resize(1);
+  use_blocks(1);
   const std::size_t n = p_.size();
   rebuild_count(slots_[0], 0, n);
-  rebuild_begin(1);
+  cells_.sum_cells(bin_blocks_, 0);
+  rebuild_begin();
+  cells_.start_cells(bin_blocks_, 0, bin_start_);
   rebuild_bin(slots_[0], 0, n);
   if (sorted_) rebuild_sort();
   rebuild_rows(slots_[0], 0, n);
-  rebuild_size(1);
-  rebuild_place(slots_[0], 0, n);
+  list_.count_rows(block_rows_, 0);
+  list_.offset_rows(block_rows_, 0);
+  rebuild_size();
+  rebuild_place(slots_[0], 0, n, time());
   rebuild_carry(0, n);
   rebuild_end(time());
+}
+
+void Simulation::use_blocks(int team) {
+  // Reused: no allocation per build.
+  bin_blocks_.clear();
+  block_rows_.clear();
+  candidate_blocks_.clear();
+  for (std::size_t t = 0; t < static_cast<std::size_t>(team); ++t) {
+    bin_blocks_.push_back(&slots_[t].bin);
+    block_rows_.push_back(&slots_[t].rows);
+    candidate_blocks_.push_back(&slots_[t].candidates);
+  }
 }
 
 void Simulation::rebuild_count(ThreadSlot& slot, std::size_t first, std::size_t last) {
   cells_.count_block(p_.x.data(), p_.y.data(), p_.z.data(), first, last, slot.bin);
 }
 
-void Simulation::rebuild_begin(int team) {
+void Simulation::rebuild_begin() {
   const std::size_t n = p_.size();
-  bin_blocks_.clear();  // reused: no allocation per build
-  for (int t = 0; t < team; ++t) bin_blocks_.push_back(&slots_[static_cast<std::size_t>(t)].bin);
-  cells_.offsets(bin_blocks_, n, bin_order_, bin_start_);
+  bin_start_.resize(cells_.cell_count() + 1);
+  bin_order_.resize(n);
   sorted_ = settings_.sort_every > 0 && list_builds_ % settings_.sort_every == 0;
   // The old list is kept only to carry contact springs over; swapping reuses its storage.
   if (has_history_) std::swap(old_list_, list_);
@@ -40,6 +57,7 @@ void Simulation::rebuild_begin(int team) {
   x_ref_.resize(n);
   y_ref_.resize(n);
   z_ref_.resize(n);
+  mark_tracked_planes();
 }
 
 void Simulation::rebuild_bin(ThreadSlot& slot, std::size_t first, std::size_t last) {
@@ -75,22 +93,23 @@ void Simulation::rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t l
                      settings_.skin, bin_order_, bin_start_, first, last, slot.rows);
 }
 
-void Simulation::rebuild_size(int team) {
-  block_rows_.clear();  // reused: no allocation per build
-  for (int t = 0; t < team; ++t) block_rows_.push_back(&slots_[static_cast<std::size_t>(t)].rows);
-  list_.arrange(block_rows_, p_.size());
+void Simulation::rebuild_size() {
+  list_.size_entries(block_rows_);
   const std::size_t entries = list_.entries();
   pair_shares_.resize(entries);
   visit_history(laws_, [&](auto& t) { t.new_history.assign(entries, {}); });
 }
 
-void Simulation::rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last) {
+void Simulation::rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last, double list_time) {
   list_.place_rows(slot.rows, first);
   // Laws with history test every entry (pair_forces): no gaps needed.
   if (!has_history_) list_.measure_gaps(box_, p_.x.data(), p_.y.data(), p_.z.data(), p_.radius.data(), first, last);
   std::copy(p_.x.begin() + first, p_.x.begin() + last, x_ref_.begin() + first);
   std::copy(p_.y.begin() + first, p_.y.begin() + last, y_ref_.begin() + first);
   std::copy(p_.z.begin() + first, p_.z.begin() + last, z_ref_.begin() + first);
+  boundary::PlaneCandidates::collect(planes_.data(), planes_.size(), tracked_planes_, x_ref_.data(), y_ref_.data(),
+                                     z_ref_.data(), p_.radius.data(), first, last, settings_.skin, list_time,
+                                     slot.candidates);
 }
 
 void Simulation::rebuild_carry(std::size_t first, std::size_t last) {
@@ -114,7 +133,8 @@ void Simulation::rebuild_end(double list_time) {
   list_time_ = list_time;
   visit_history(laws_, [](auto& t) { t.pair_history.swap(t.new_history); });
   for (double& c : list_shift_) c = 0.0;
-  track_planes(list_time);
+  plane_candidates_.gather(planes_.data(), planes_.size(), tracked_planes_, candidate_blocks_, settings_.skin,
+                           list_time);
   visit_history(laws_, [&](auto& t) {
     // A sphere that is no candidate of a plane cannot be touching it.
     const std::size_t n = p_.size();
@@ -130,12 +150,16 @@ void Simulation::rebuild_end(double list_time) {
   ++list_builds_;
 }
 
-void Simulation::track_planes(double list_time) {
+void Simulation::mark_tracked_planes() {
   tracked_planes_.assign(planes_.size(), false);
   for (std::size_t w = 0; w < planes_.size(); ++w) {
     tracked_planes_[w] = boundary::PlaneCandidates::can_track(planes_[w]) &&
                          !boundary::takes_dense_loop(planes_[w], has_history_, particle_material_count_);
   }
+}
+
+void Simulation::track_planes(double list_time) {
+  mark_tracked_planes();
   plane_candidates_.build(planes_.data(), planes_.size(), tracked_planes_, x_ref_.data(), y_ref_.data(),
                           z_ref_.data(), p_.radius.data(), p_.size(), settings_.skin, list_time);
 }

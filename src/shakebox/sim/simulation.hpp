@@ -122,6 +122,7 @@ class Simulation {
     contact::PairScratch pairs;           // pair kernel scratch (laws without)
     neighbor::BinBlock bin;               // this block's share of a list build's binning
     neighbor::VerletRows rows;            // this block's rows of a list build
+    boundary::CandidateBlock candidates;  // this block's plane candidates of a list build
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
     std::vector<std::size_t> split;  // this thread's copy of the blocks' boundaries
     std::vector<double> busy_of;     // every thread's busy_published, read after a window
@@ -190,17 +191,22 @@ class Simulation {
   // The planes at time t and their candidates among particles [first, last).
   void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
   void track_planes(double list_time);
-  // The list build in the parts of LinkCells' binning and VerletList's: count, bin, rows,
-  // place and carry on every thread for its block; begin, sort (every sort_every-th
-  // build), size and end on one thread once all blocks are done with the part before.
+  void mark_tracked_planes();
+  // The list build in the parts of LinkCells' binning and VerletList's: count, the cells'
+  // sums and starts, bin, rows, their counts and offsets, place and carry on every thread
+  // for its block; begin (beside the sums), sort (every sort_every-th build), size
+  // (beside the offsets) and end on one thread. Each part starts once all blocks are done
+  // with the part before.
   void rebuild_list();
+  void use_blocks(int team);  // the first team slots' parts, in block order, for a build
   void rebuild_count(ThreadSlot& slot, std::size_t first, std::size_t last);
-  void rebuild_begin(int team);
+  void rebuild_begin();
   void rebuild_bin(ThreadSlot& slot, std::size_t first, std::size_t last);
   void rebuild_sort();
   void rebuild_rows(ThreadSlot& slot, std::size_t first, std::size_t last);
-  void rebuild_size(int team);
-  void rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last);
+  void rebuild_size();
+  // list_time: when the positions the list is built from are evaluated [s].
+  void rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t last, double list_time);
   // Contact springs carried over to the new list, for rows [first, last), once all placed.
   // The rebuild's parts reach the springs through laws_ (visit_history), typed by the law.
   void rebuild_carry(std::size_t first, std::size_t last);
@@ -229,6 +235,7 @@ class Simulation {
   std::vector<ThreadSlot> slots_;
   std::vector<neighbor::BinBlock*> bin_blocks_;    // the blocks' binnings, in block order, for a build
   std::vector<neighbor::VerletRows*> block_rows_;  // the blocks' rows, in block order, for a build
+  std::vector<const boundary::CandidateBlock*> candidate_blocks_;  // the blocks' plane candidates, likewise
   std::vector<std::size_t> split_;  // the blocks' boundaries the last call ended with
   SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only

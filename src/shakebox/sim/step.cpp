@@ -126,8 +126,12 @@ template <class Law>
   // line with what the other threads read from the calling thread's stack.
   slot.timing = {};
   std::copy(std::begin(list_shift_), std::end(list_shift_), slot.moved.shift);
-  // The step's own barrier, set up once per call behind OpenMP's.
-  if (tid == 0) step_barrier_.reset(team);
+  // The step's own barrier and the blocks' parts of a list build, set up once per call
+  // behind OpenMP's.
+  if (tid == 0) {
+    step_barrier_.reset(team);
+    use_blocks(team);
+  }
 #pragma omp barrier
   const auto t = static_cast<std::size_t>(tid);
   return Block{tid, team, slot, slot.split[t], slot.split[t + 1], team > 1 && plan.balance_every > 0, PhaseClock{},
@@ -220,7 +224,11 @@ template <class Law>
   for (double& c : b.slot.moved.shift) c = 0.0;
   rebuild_count(b.slot, b.first, b.last);
   step_barrier_.wait();
-  if (b.tid == 0) rebuild_begin(b.team);
+  const auto block = static_cast<std::size_t>(b.tid);
+  cells_.sum_cells(bin_blocks_, block);
+  if (b.tid == 0) rebuild_begin();
+  step_barrier_.wait();
+  cells_.start_cells(bin_blocks_, block, bin_start_);
   step_barrier_.wait();
   rebuild_bin(b.slot, b.first, b.last);
   step_barrier_.wait();
@@ -230,9 +238,12 @@ template <class Law>
   }
   rebuild_rows(b.slot, b.first, b.last);
   step_barrier_.wait();
-  if (b.tid == 0) rebuild_size(b.team);
+  list_.count_rows(block_rows_, block);
   step_barrier_.wait();
-  rebuild_place(b.slot, b.first, b.last);
+  list_.offset_rows(block_rows_, block);
+  if (b.tid == 0) rebuild_size();
+  step_barrier_.wait();
+  rebuild_place(b.slot, b.first, b.last, next_time);
   step_barrier_.wait();
   if (has_history_) {
     // A row's lower entries were placed by the blocks of their partners.
