@@ -142,6 +142,98 @@ TEST(WallKernel, FloorContactEqualsTheGeneralPlaneFacingUp) {
   expect_floor_contact_equals_general_plane<ContactLaw<NormalLinearDashpot, TangentialNone, RollingNone>>(5);
 }
 
+namespace {
+// A floor through the dense loop (its normal as a type, every sphere evaluated and
+// masked) against the same floor through the general path, sphere by sphere, over
+// steps in which springs grow, slide at the Coulomb cap, and are cleared as spheres
+// leave the floor.
+template <class Law>
+void expect_dense_springs_follow_the_general_path(std::uint64_t seed) {
+  const boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1},
+                              boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0), 0, true};
+  ASSERT_FALSE(boundary::takes_dense_loop(floor, true, 1));
+  ASSERT_TRUE(boundary::may_take_dense_springs(floor, true, 1));
+  ASSERT_FALSE(boundary::may_take_dense_springs(floor, true, 2));  // two materials: per-pair laws
+  contact::ContactParameters c = test::reference_contact_parameters();
+  c.tangential_stiffness = 50.0;  // [N/m], Cundall-Strack's
+  c.shear_modulus = 1e6 / 2.5 / 3.5;  // G* of two Y = 1 MPa, nu = 0.25 bodies [Pa], Mindlin's
+  c.normal_stiffness = 2.0e3;  // [N/m] and
+  c.normal_damping = 0.05;     // [N s/m], the linear dashpot's
+  const Law law = contact::law_from_parameters<Law>(contact::LawSelection{}, c);
+  const std::size_t n = 3000;
+  core::Rng rng(seed);
+  Spheres s(n);
+  std::vector<double> rise(n, 0.0);  // [m per step]
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = rng.uniform(2.5e-4, 5e-4);
+    // Resting, slowly sliding (stuck by the spring), sliding fast (at the cap), spinning,
+    // leaving the floor during the steps, and off it throughout.
+    const std::size_t kind = i % 6;
+    s.radius[i] = r;
+    s.x[i] = rng.uniform(0.0, 0.4);
+    s.y[i] = rng.uniform(r, 0.02 - r);
+    s.z[i] = kind == 5 ? r * rng.uniform(1.0, 1.2) : r * rng.uniform(0.995, 1.0);
+    const double speed = kind == 1 ? 1e-4 : kind == 2 ? 0.3 : 0.0;
+    s.vx[i] = speed * rng.uniform(-1.0, 1.0);
+    s.vy[i] = speed * rng.uniform(-1.0, 1.0);
+    // Approaching or receding: off the floor, the linear dashpot's law sees a normal force
+    // (its damping at no overlap), so only the clearing keeps the spring from growing.
+    s.vz[i] = rng.uniform(-0.05, 0.05);
+    s.wx[i] = kind == 3 ? rng.uniform(-200.0, 200.0) : 0.0;
+    s.wz[i] = kind == 3 ? rng.uniform(-50.0, 50.0) : 0.0;
+    if (kind == 4) rise[i] = r * 0.01 / 40.0;  // off the floor after some 20 of the 60 steps
+  }
+  const double dt = 8e-6;
+  std::vector<typename Law::State> dense_springs(n), general_springs(n);
+  std::size_t cleared = 0, capped = 0, stretched = 0;
+  for (int step = 0; step < 60; ++step) {
+    const double t = 0.1 + step * dt;
+    Spheres a = s, b = s;
+    contact::OverlapStats stats;
+    boundary::PlaneAt dense = boundary::plane_at(floor, t);
+    dense.dense_springs = true;
+    const boundary::PlaneAt general = boundary::plane_at(floor, t);
+    boundary::wall_forces(&law, 1, 1, &floor, &dense, 1, a.view(), dense_springs.data(), n, dt, 0, n, a.forces(),
+                          stats);
+    boundary::wall_forces(&law, 1, 1, &floor, &general, 1, b.view(), general_springs.data(), n, dt, 0, n,
+                          b.forces(), stats);
+    for (std::size_t i = 0; i < n; ++i) {
+      const core::Vec3 fa{a.f[0][i], a.f[1][i], a.f[2][i]}, fb{b.f[0][i], b.f[1][i], b.f[2][i]};
+      const core::Vec3 ta{a.f[3][i], a.f[4][i], a.f[5][i]}, tb{b.f[3][i], b.f[4][i], b.f[5][i]};
+      const core::Vec3 za = dense_springs[i].displacement, zb = general_springs[i].displacement;
+      // The same operations but for products with 0 and 1 and fused multiply-adds, some
+      // 60 roundings per step, carried by the spring over 60 steps.
+      const double tol = 1e-12;
+      ASSERT_LE(core::norm(fa - fb), tol * core::norm(fb)) << "sphere " << i << ", step " << step;
+      ASSERT_LE(core::norm(ta - tb), tol * core::norm(tb)) << "sphere " << i << ", step " << step;
+      ASSERT_LE(core::norm(za - zb), tol * core::norm(zb)) << "sphere " << i << ", step " << step;
+      if (s.z[i] >= s.radius[i]) {
+        ASSERT_EQ(core::norm(za), 0.0) << "sphere " << i << " off the floor keeps a spring";
+        cleared += i % 6 == 4 ? 1 : 0;
+      }
+      stretched += core::norm(zb) > 0.0 ? 1 : 0;
+      const double normal_force = fb.z;
+      const core::Vec3 tangential{fb.x, fb.y, 0.0};
+      capped += normal_force > 0.0 && core::norm(tangential) >= 0.999 * c.friction * normal_force ? 1 : 0;
+    }
+    for (std::size_t i = 0; i < n; ++i) s.z[i] += rise[i];
+  }
+  EXPECT_GT(cleared, n / 6 * 10) << "spheres left the floor during the steps";
+  EXPECT_GT(capped, n / 6 * 30) << "springs at the Coulomb cap";
+  EXPECT_GT(stretched, n / 2 * 30) << "springs carried from step to step";
+}
+}  // namespace
+
+// Laws with history take the floor's dense loop too while most spheres touch it
+// (PlaneAt::dense_springs): its forces and springs are those of the general path sphere
+// by sphere, to round-off.
+TEST(WallKernel, DenseFloorWithSpringsFollowsTheGeneralPath) {
+  using namespace contact;
+  expect_dense_springs_follow_the_general_path<ContactLaw<NormalHertzViscoelastic, TangentialCundallStrack, RollingBrilliantovPoschel>>(7);
+  expect_dense_springs_follow_the_general_path<ContactLaw<NormalHertzViscoelastic, TangentialMindlin, RollingNone>>(8);
+  expect_dense_springs_follow_the_general_path<ContactLaw<NormalLinearDashpot, TangentialCundallStrack, RollingNone>>(9);
+}
+
 TEST(WallKernel, OnlyAPlaneWithNormalPlusZFacesUp) {
   boundary::Plane p{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion{}, 0, true};
   EXPECT_TRUE(boundary::faces_up(p));

@@ -28,10 +28,13 @@ struct PlaneAt {
   // A dense plane whose forces the caller adds in the update pass (DenseWallContact):
   // wall_forces then only records its overlaps.
   bool forces_in_update_pass = false;
+  // A plane with contact springs evaluated for every particle by the dense loop
+  // (may_take_dense_springs), candidates null.
+  bool dense_springs = false;
 };
 
 [[nodiscard]] inline PlaneAt plane_at(const Plane& plane, double time) noexcept {
-  return {plane.origin_at(time), plane.velocity_at(time), nullptr, nullptr, false};
+  return {plane.origin_at(time), plane.velocity_at(time), nullptr, nullptr, false, false};
 }
 
 // The same plane with its candidates narrowed to particles [first, last).
@@ -58,6 +61,31 @@ inline void advance_chunk(PlaneAt& chunk, const PlaneAt& block, std::size_t last
   return plane.mostly_in_contact && !law_has_history && particle_material_count == 1;
 }
 
+// Whether the dense loop may take the plane's contacts with their springs (a law with
+// history; PlaneAt::dense_springs). Through the general path, one sphere at a time with
+// its branches, the floor's Cundall-Strack contact cost 45 ns a touching sphere on the
+// settled tray (86 % of its step: its square roots and divisions in one chain); the
+// dense loop evaluates every sphere in some 9-12 ns, touching or not. So the dense loop
+// pays while at least a quarter of the spheres touch the plane: a settled layer, not a
+// layer bouncing with the tray (an eighth touching the floor at the stripe state's
+// turning point). The simulation decides at each list build (touching_count).
+[[nodiscard]] inline bool may_take_dense_springs(const Plane& plane, bool law_has_history,
+                                                 std::size_t particle_material_count) noexcept {
+  return plane.mostly_in_contact && law_has_history && particle_material_count == 1;
+}
+
+// The spheres of [first, last) that touch a plane through origin with unit normal n.
+[[nodiscard]] inline std::size_t touching_count(const Vec3& origin, const Vec3& n, const double* x,
+                                                const double* y, const double* z, const double* radius,
+                                                std::size_t first, std::size_t last) noexcept {
+  std::size_t count = 0;
+  for (std::size_t i = first; i < last; ++i) {
+    const double height = (x[i] - origin.x) * n.x + (y[i] - origin.y) * n.y + (z[i] - origin.z) * n.z;
+    count += height < radius[i] ? 1 : 0;
+  }
+  return count;
+}
+
 // Whether the plane's normal is +z exactly, so that its contacts can be evaluated with
 // contact::UnitZ (floor_contact).
 [[nodiscard]] inline bool faces_up(const Plane& plane) noexcept {
@@ -66,8 +94,9 @@ inline void advance_chunk(PlaneAt& chunk, const PlaneAt& block, std::size_t last
 
 // One plane's contact law on one particle, masked to zero where the sphere does not
 // touch, from scalars only: the body of dense_wall_loop, and the local force the fused
-// update pass (integrate/update_pass.hpp) adds before its kick. Normal: Vec3, or
-// contact::UnitZ for a floor (floor_contact): the same contact in fewer operations.
+// update pass (integrate/update_pass.hpp) adds before its kick (laws without history).
+// Normal: Vec3, or contact::UnitZ for a floor (floor_contact): the same contact in fewer
+// operations.
 template <class Law, class Normal = Vec3>
 struct DenseWallContact {
   static constexpr bool kActive = true;
@@ -77,17 +106,30 @@ struct DenseWallContact {
   double ux, uy, uz;  // its velocity now [m/s]
   double timestep;    // [s]
 
+  [[nodiscard, gnu::always_inline]] double height_of(double x, double y, double z) const noexcept {
+    return dot(Vec3{x - ox, y - oy, z - oz}, normal);
+  }
+
   // Always inlined: a call would keep the loops scalar, and GCC's inlining budget runs
   // out over the loops' instantiations (two normals, eight laws).
   [[nodiscard, gnu::always_inline]] contact::ContactForce operator()(double x, double y, double z, double vx,
                                                                      double vy, double vz, double wx, double wy,
                                                                      double wz, double r) const noexcept {
-    const double height = dot(Vec3{x - ox, y - oy, z - oz}, normal);
+    typename Law::State none{};
+    return (*this)(x, y, z, vx, vy, vz, wx, wy, wz, r, none);
+  }
+  // With the contact's state (a law with history), as the law leaves it: where the
+  // sphere does not touch, the law sees no overlap and no normal force, and
+  // dense_wall_loop then clears the state, as plane_contact does.
+  [[nodiscard, gnu::always_inline]] contact::ContactForce operator()(double x, double y, double z, double vx,
+                                                                     double vy, double vz, double wx, double wy,
+                                                                     double wz, double r,
+                                                                     typename Law::State& state) const noexcept {
+    const double height = height_of(x, y, z);
     const double touching = height < r ? 1.0 : 0.0;
     const auto g = contact::wall_geometry(normal, height < r ? height : r, r, {vx, vy, vz}, {wx, wy, wz},
                                           {ux, uy, uz}, timestep);
-    typename Law::State scratch{};
-    const contact::ContactForce c = law.evaluate(g, scratch);
+    const contact::ContactForce c = law.evaluate(g, state);
     return {c.force * touching, c.torque * touching, c.normal_force * touching};
   }
 };
@@ -107,9 +149,11 @@ template <class Law>
 }
 
 // The branch-free loop itself. Restrict-qualified parameters: GCC honours restrict on
-// parameters, and without it the loop would not vectorise.
+// parameters, and without it the loop would not vectorise. history: the plane's contact
+// states, one per particle, for a law with history (else unused).
 template <class Law, class Normal>
-[[gnu::noinline]] void dense_wall_loop(const DenseWallContact<Law, Normal> contact, const double* __restrict x,
+[[gnu::noinline]] void dense_wall_loop(const DenseWallContact<Law, Normal> contact,
+                                       typename Law::State* __restrict history, const double* __restrict x,
                                        const double* __restrict y, const double* __restrict z,
                                        const double* __restrict vx, const double* __restrict vy,
                                        const double* __restrict vz, const double* __restrict wx,
@@ -120,13 +164,25 @@ template <class Law, class Normal>
                                        double* __restrict tz, std::size_t first,
                                        std::size_t last) noexcept {
   for (std::size_t i = first; i < last; ++i) {
-    const contact::ContactForce c = contact(x[i], y[i], z[i], vx[i], vy[i], vz[i], wx[i], wy[i], wz[i], radius[i]);
+    contact::ContactForce c;
+    if constexpr (Law::has_history) {
+      c = contact(x[i], y[i], z[i], vx[i], vy[i], vz[i], wx[i], wy[i], wz[i], radius[i], history[i]);
+    } else {
+      c = contact(x[i], y[i], z[i], vx[i], vy[i], vz[i], wx[i], wy[i], wz[i], radius[i]);
+    }
     fx[i] += c.force.x;
     fy[i] += c.force.y;
     fz[i] += c.force.z;
     tx[i] += c.torque.x;
     ty[i] += c.torque.y;
     tz[i] += c.torque.z;
+  }
+  if constexpr (Law::has_history) {
+    // In a loop of its own: a state copied or cleared as a whole keeps GCC from
+    // vectorising the loop above (8 of its 18 instantiations stayed scalar).
+    for (std::size_t i = first; i < last; ++i) {
+      if (!(contact.height_of(x[i], y[i], z[i]) < radius[i])) history[i] = {};
+    }
   }
 }
 
@@ -177,16 +233,16 @@ inline void dense_overlap_stats(const Plane& plane, const PlaneAt& at, const con
 
 // A plane touched by nearly every particle, all of one material: every particle is
 // evaluated, with its overlap clamped at zero and the result masked, so the loop has
-// no branch and vectorises.
+// no branch and vectorises. history: the plane's contact states (laws with history).
 template <class Law>
 void dense_wall_forces(const Law* laws, const Plane& plane, const PlaneAt& at,
-                       const contact::KinematicsView& k, double timestep, std::size_t first,
-                       std::size_t last, const contact::ForceView& out,
+                       const contact::KinematicsView& k, typename Law::State* history, double timestep,
+                       std::size_t first, std::size_t last, const contact::ForceView& out,
                        contact::OverlapStats& stats) noexcept {
   dense_overlap_stats(plane, at, k, first, last, stats);
   const Law& law = laws[static_cast<std::size_t>(plane.material)];
   auto loop = [&](const auto& contact) {
-    dense_wall_loop(contact, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz,
+    dense_wall_loop(contact, history, k.x, k.y, k.z, k.vx, k.vy, k.vz, k.wx, k.wy, k.wz, k.radius, out.fx, out.fy, out.fz,
                     out.tx, out.ty, out.tz, first, last);
   };
   // A floor as the update pass evaluates it (the step's first forces, a resumed run's),
@@ -233,16 +289,20 @@ void wall_forces(const Law* laws, std::size_t particle_material_count,
                  contact::OverlapStats& stats) noexcept {
   for (std::size_t w = 0; w < plane_count; ++w) {
     const Plane& plane = planes[w];
+    typename Law::State* plane_history = nullptr;
+    if constexpr (Law::has_history) plane_history = history + w * particle_count;
     if (takes_dense_loop(plane, Law::has_history, particle_material_count)) {
       if (at[w].forces_in_update_pass) {
         dense_overlap_stats(plane, at[w], k, first, last, stats);
-      } else if constexpr (!Law::has_history) {
-        dense_wall_forces(laws, plane, at[w], k, timestep, first, last, out, stats);
+      } else {
+        dense_wall_forces(laws, plane, at[w], k, plane_history, timestep, first, last, out, stats);
       }
       continue;
     }
-    typename Law::State* plane_history = nullptr;
-    if constexpr (Law::has_history) plane_history = history + w * particle_count;
+    if (at[w].dense_springs) {
+      dense_wall_forces(laws, plane, at[w], k, plane_history, timestep, first, last, out, stats);
+      continue;
+    }
     if (at[w].candidates != nullptr) {
       for (const std::uint32_t* c = at[w].candidates; c != at[w].candidates_end; ++c) {
         plane_contact(laws, wall_material_count, plane, at[w], k, plane_history, timestep, *c, out, stats);

@@ -62,8 +62,8 @@ struct ContactLaw {
   T tangential;
   R rolling;
 
-  // Geometry: ContactGeometry, or FloorGeometry for the floor's dense loop (laws without
-  // history; the sub-models take either).
+  // Geometry: ContactGeometry, or FloorGeometry for the floor's dense loop (the sub-models
+  // take either).
   template <class Geometry>
   [[nodiscard]] ContactForce evaluate(const Geometry& g, State& state) const noexcept {
     const double fn = normal.force(g);

@@ -19,13 +19,15 @@ namespace shakebox::contact {
 // zeta turned into the current tangent plane (length kept), zeta += v_t dt,
 // F_t = -k_t zeta - gamma_t v_t, and beyond the cap F_t scaled to it with zeta shortened
 // so that the spring holds no more than friction allows.
-[[nodiscard]] inline Vec3 spring_slider_force(const ContactGeometry& g, double stiffness, double damping,
+// Geometry: ContactGeometry, or FloorGeometry for the floor's dense loop.
+template <class Geometry>
+[[nodiscard, gnu::always_inline]] inline Vec3 spring_slider_force(const Geometry& g, double stiffness, double damping,
                                               double cap, Vec3& displacement) noexcept {
   const Vec3 vt = tangential_velocity(g);
   Vec3 zeta = displacement;
   const double length = norm(zeta);
   if (length > 0.0) {
-    zeta -= g.normal * dot(zeta, g.normal);
+    zeta = zeta - g.normal * dot(zeta, g.normal);
     const double projected = norm(zeta);
     zeta = projected > 0.0 ? zeta * (length / projected) : Vec3{};
   }
@@ -58,7 +60,8 @@ struct TangentialCundallStrack {
     Vec3 displacement;  // zeta [m]
   };
 
-  [[nodiscard]] Vec3 force(const ContactGeometry& g, double normal_force, State& s) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] Vec3 force(const Geometry& g, double normal_force, State& s) const noexcept {
     return spring_slider_force(g, stiffness, damping, friction * normal_force, s.displacement);
   }
 

@@ -43,11 +43,13 @@ struct TangentialMindlin {
   using State = TangentialCundallStrack::State;
 
   // k_t = 8 G* sqrt(R_eff xi) [N/m], zero out of contact.
-  [[nodiscard]] double stiffness(const ContactGeometry& g) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] double stiffness(const Geometry& g) const noexcept {
     return g.overlap > 0.0 ? 8.0 * shear_modulus * std::sqrt(g.effective_radius * g.overlap) : 0.0;
   }
 
-  [[nodiscard]] Vec3 force(const ContactGeometry& g, double normal_force, State& s) const noexcept {
+  template <class Geometry>
+  [[nodiscard]] Vec3 force(const Geometry& g, double normal_force, State& s) const noexcept {
     return spring_slider_force(g, stiffness(g), damping, friction * normal_force, s.displacement);
   }
 

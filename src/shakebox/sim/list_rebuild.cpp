@@ -110,6 +110,8 @@ void Simulation::rebuild_place(ThreadSlot& slot, std::size_t first, std::size_t 
   boundary::PlaneCandidates::collect(planes_.data(), planes_.size(), tracked_planes_, x_ref_.data(), y_ref_.data(),
                                      z_ref_.data(), p_.radius.data(), first, last, settings_.skin, list_time,
                                      slot.candidates);
+  slot.plane_touching.resize(planes_.size());
+  for (std::size_t w = 0; w < planes_.size(); ++w) slot.plane_touching[w] = touching_at_build(w, first, last, list_time);
 }
 
 void Simulation::rebuild_carry(std::size_t first, std::size_t last) {
@@ -135,6 +137,12 @@ void Simulation::rebuild_end(double list_time) {
   for (double& c : list_shift_) c = 0.0;
   plane_candidates_.gather(planes_.data(), planes_.size(), tracked_planes_, candidate_blocks_, settings_.skin,
                            list_time);
+  dense_springs_.assign(planes_.size(), false);
+  for (std::size_t w = 0; w < planes_.size(); ++w) {
+    std::size_t touching = 0;
+    for (std::size_t t = 0; t < candidate_blocks_.size(); ++t) touching += slots_[t].plane_touching[w];
+    dense_springs_[w] = dense_springs_for(w, touching);
+  }
   visit_history(laws_, [&](auto& t) {
     // A sphere that is no candidate of a plane cannot be touching it.
     const std::size_t n = p_.size();
@@ -162,6 +170,22 @@ void Simulation::track_planes(double list_time) {
   mark_tracked_planes();
   plane_candidates_.build(planes_.data(), planes_.size(), tracked_planes_, x_ref_.data(), y_ref_.data(),
                           z_ref_.data(), p_.radius.data(), p_.size(), settings_.skin, list_time);
+  dense_springs_.assign(planes_.size(), false);
+  for (std::size_t w = 0; w < planes_.size(); ++w) {
+    dense_springs_[w] = dense_springs_for(w, touching_at_build(w, 0, p_.size(), list_time));
+  }
+}
+
+std::size_t Simulation::touching_at_build(std::size_t w, std::size_t first, std::size_t last,
+                                          double list_time) const noexcept {
+  if (!boundary::may_take_dense_springs(planes_[w], has_history_, particle_material_count_)) return 0;
+  return boundary::touching_count(planes_[w].origin_at(list_time), planes_[w].normal, x_ref_.data(), y_ref_.data(),
+                                  z_ref_.data(), p_.radius.data(), first, last);
+}
+
+bool Simulation::dense_springs_for(std::size_t w, std::size_t touching) const noexcept {
+  return boundary::may_take_dense_springs(planes_[w], has_history_, particle_material_count_) &&
+         4 * touching >= p_.size();
 }
 
 }  // namespace shakebox::sim

@@ -123,6 +123,7 @@ class Simulation {
     neighbor::BinBlock bin;               // this block's share of a list build's binning
     neighbor::VerletRows rows;            // this block's rows of a list build
     boundary::CandidateBlock candidates;  // this block's plane candidates of a list build
+    std::vector<std::size_t> plane_touching;  // per plane: this block's spheres touching it at a list build
     std::vector<boundary::PlaneAt> planes_at, chunk_planes_at;  // this step's planes, for the block and a chunk
     std::vector<std::size_t> split;  // this thread's copy of the blocks' boundaries
     std::vector<double> busy_of;     // every thread's busy_published, read after a window
@@ -192,6 +193,12 @@ class Simulation {
   void place_planes(double t, std::size_t first, std::size_t last, std::vector<boundary::PlaneAt>& at) const;
   void track_planes(double list_time);
   void mark_tracked_planes();
+  // Spheres of [first, last) touching plane w where the list is built, and from their
+  // count over all spheres whether the plane's springs go to the dense loop until the
+  // next build (boundary::may_take_dense_springs: a quarter or more touching).
+  [[nodiscard]] std::size_t touching_at_build(std::size_t w, std::size_t first, std::size_t last,
+                                              double list_time) const noexcept;
+  [[nodiscard]] bool dense_springs_for(std::size_t w, std::size_t touching) const noexcept;
   // The list build in the parts of LinkCells' binning and VerletList's: count, the cells'
   // sums and starts, bin, rows, their counts and offsets, place and carry on every thread
   // for its block; begin (beside the sums), sort (every sort_every-th build), size
@@ -239,6 +246,7 @@ class Simulation {
   std::vector<std::size_t> split_;  // the blocks' boundaries the last call ended with
   SpinBarrier step_barrier_;
   std::vector<bool> tracked_planes_;  // planes visited for their candidates only
+  std::vector<bool> dense_springs_;   // planes whose springs the dense loop takes (boundary::PlaneAt)
   boundary::PlaneCandidates plane_candidates_;
   core::ParticleArray<double> x_ref_, y_ref_, z_ref_;
   double list_shift_[3] = {0.0, 0.0, 0.0};  // [m] the rebuild criterion's shift (DisplacementBounds)

@@ -325,7 +325,9 @@ void Simulation::place_planes(double t, std::size_t first, std::size_t last,
   at.resize(planes_.size());
   for (std::size_t w = 0; w < planes_.size(); ++w) {
     at[w] = boundary::plane_at(planes_[w], t);
-    if (plane_candidates_.tracked(w)) {
+    if (w < dense_springs_.size() && dense_springs_[w]) {
+      at[w].dense_springs = true;
+    } else if (plane_candidates_.tracked(w)) {
       const auto& c = plane_candidates_.of(w);
       at[w] = boundary::restricted({at[w].origin, at[w].velocity, c.data(), c.data() + c.size()}, first, last);
     }
