@@ -11,6 +11,8 @@
 #     --only LIST    comma-separated subset of: shakebox,lammps,liggghts
 #     --no-install   do not apt-get install missing peers
 #     --lammps-tangential nohistory|mindlin   LAMMPS tangential model (default nohistory, the closest to the thesis)
+#     --shakebox-tangential NAME   shakebox's contact.tangential (default the reference tray's haff-werner);
+#                    mindlin with --lammps-tangential mindlin times both with a Mindlin spring
 #     --liggghts-mesh 1|0   LIGGGHTS walls: moving STL mesh (1, default) or tray-frame planes (0)
 # Environment: STEPS, SETTLE, WARMUP override the defaults as well.
 set -euo pipefail
@@ -25,6 +27,7 @@ out=""
 only="shakebox,lammps,liggghts"
 install=1
 lammps_tangential=nohistory
+shakebox_tangential=""
 liggghts_mesh=1
 shakebox=""
 dt=8e-6
@@ -38,8 +41,9 @@ while [[ $# -gt 0 ]]; do
     --only) only="$2"; shift 2 ;;
     --no-install) install=0; shift ;;
     --lammps-tangential) lammps_tangential="$2"; shift 2 ;;
+    --shakebox-tangential) shakebox_tangential="$2"; shift 2 ;;
     --liggghts-mesh) liggghts_mesh="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "run_peers.sh: unknown option $1" >&2; exit 2 ;;
     *) shakebox="$1"; shift ;;
   esac
@@ -139,10 +143,12 @@ if wants shakebox; then
     echo "shakebox binary not found at ${shakebox} (pass its path as the argument)" >&2; status=1
   else
     settle_s="$(awk -v n="$settle" -v dt="$dt" 'BEGIN { printf "%.10g", n * dt }')"
+    law=()
+    [[ -z "$shakebox_tangential" ]] || law=(--set "contact.tangential=${shakebox_tangential}")
     for t in 1 2; do
       dir="${out}/shakebox_t${t}"; mkdir -p "$dir"
-      echo "shakebox, ${t} thread(s): ${shakebox} bench --steps ${steps} --warmup ${warmup} --settle ${settle_s} --threads ${t} --json" >&2
-      if "$shakebox" bench --steps "$steps" --warmup "$warmup" --settle "$settle_s" --threads "$t" --json \
+      echo "shakebox, ${t} thread(s): ${shakebox} bench ${law[*]} --steps ${steps} --warmup ${warmup} --settle ${settle_s} --threads ${t} --json" >&2
+      if "$shakebox" bench "${law[@]}" --steps "$steps" --warmup "$warmup" --settle "$settle_s" --threads "$t" --json \
            > "${dir}/bench.json" 2> "${dir}/stderr"; then
         j="$(tr -d ' \n' < "${dir}/bench.json")"
         seconds="$(sed -E 's/.*"seconds":([-0-9.eE+]+).*/\1/' <<< "$j")"
