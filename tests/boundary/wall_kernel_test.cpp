@@ -1,6 +1,7 @@
 // The wall loop visited through plane candidates gives, bit for bit, the forces of the
 // loop over every particle: a sphere that is no candidate cannot touch the plane. The
-// floor with its normal as a type gives the general plane's contact.
+// floor with its normal as a type gives the general plane's contact, and with contact springs
+// the dense floor follows the general path.
 #include "shakebox/boundary/wall_kernel.hpp"
 
 #include <gtest/gtest.h>
