@@ -26,9 +26,12 @@ namespace fs = std::filesystem;
 
 namespace {
 // 60 spheres in three layers, moved for a few hundred steps: a neighbour list with entries and springs.
-io::Config small_config(const std::string& tangential = "cundall-strack") {
+// shaking: a [shaking] table's lines, if any.
+io::Config small_config(const std::string& tangential = "cundall-strack", int layers = 3,
+                        const std::string& shaking = "") {
   return io::parse_config("[system]\nparticles = 60\nbox = [0.02, 0.01, 0.02]\n[contact]\ntangential = \"" + tangential +
-                              "\"\n[material]\ntangential_stiffness = 1000.0\n[prepare]\nlayers = 3\n",
+                              "\"\n[material]\ntangential_stiffness = 1000.0\n[prepare]\nlayers = " +
+                              std::to_string(layers) + "\n" + (shaking.empty() ? "" : "[shaking]\n" + shaking),
                           "small.toml");
 }
 
@@ -77,8 +80,12 @@ TEST(Checkpoint, RoundTripsAndPassesTheStateCheck) {
 
 // The springs are the law's State entries: a run stopped, written, read back and continued
 // ends bit for bit where the uninterrupted run ends, springs included (1000 steps on).
-TEST(Checkpoint, SpringsContinueBitForBit) {
-  const auto c = small_config();
+namespace {
+// pair_springs: whether the layers press on each other (a single layer does not).
+// dense_floor: whether every sphere touches the floor, plane 0.
+void expect_springs_continue_bit_for_bit(int layers, bool pair_springs, bool dense_floor,
+                                         const std::string& shaking = "") {
+  const auto c = small_config("cundall-strack", layers, shaking);
   const auto engine = scenario::engine_setup(c, 1);
   sim::Simulation whole = scenario::make_simulation(engine, scenario::lattice_sample(c));
   (void)whole.advance(4000);  // the lattice has fallen onto the floor and settles
@@ -88,12 +95,19 @@ TEST(Checkpoint, SpringsContinueBitForBit) {
   const auto stretched = [](const std::vector<std::byte>& b) {
     return std::any_of(b.begin(), b.end(), [](std::byte x) { return x != std::byte{0}; });
   };
-  ASSERT_TRUE(stretched(cp.state.pair_history));
+  if (pair_springs) ASSERT_TRUE(stretched(cp.state.pair_history));
   ASSERT_TRUE(stretched(cp.state.wall_history));
   const fs::path f = scratch("springs.bin");
   io::write_checkpoint(f, cp);
   sim::Simulation resumed = scenario::make_simulation(engine, io::read_checkpoint(f).state);
   fs::remove(f);
+  // The floor's springs go to the same loop (the two are equal but for round-off, which
+  // a shaken layer's bits need not show within the steps below).
+  EXPECT_EQ(resumed.dense_spring_planes(), whole.dense_spring_planes());
+  if (dense_floor) {
+    ASSERT_FALSE(whole.dense_spring_planes().empty());
+    EXPECT_TRUE(whole.dense_spring_planes()[0]) << "the floor, plane 0, touched by every sphere";
+  }
   (void)whole.advance(1000);
   (void)resumed.advance(1000);
   const auto a = whole.state(), b = resumed.state();
@@ -101,6 +115,16 @@ TEST(Checkpoint, SpringsContinueBitForBit) {
   EXPECT_EQ(a.wall_history, b.wall_history);
   EXPECT_EQ(std::memcmp(a.particles.x.data(), b.particles.x.data(), a.particles.x.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.particles.wz.data(), b.particles.wz.data(), a.particles.wz.size() * sizeof(double)), 0);
+}
+}  // namespace
+
+TEST(Checkpoint, SpringsContinueBitForBit) { expect_springs_continue_bit_for_bit(3, true, false); }
+
+// One layer on a shaken floor: every sphere touches it, and the dense loop takes its
+// springs (chosen at each list build from the spheres touching it); a resumed run makes
+// the same choice from the saved build's positions.
+TEST(Checkpoint, SpringsOfADenseFloorContinueBitForBit) {
+  expect_springs_continue_bit_for_bit(1, false, true, "amplitude = 0.002\nangular_frequency = 60.0\n");
 }
 
 // A state's springs are never read as another law's: its law and entry size must be the run's.

@@ -94,6 +94,9 @@ class Simulation {
   // The threads' blocks of particles as the last advance left them: boundaries from 0 to
   // the particle count (empty before the first).
   [[nodiscard]] const std::vector<std::size_t>& blocks() const noexcept { return split_; }
+  // Per plane: whether the dense loop takes its contact springs until the next list build
+  // (boundary::PlaneAt::dense_springs; laws with history only).
+  [[nodiscard]] const std::vector<bool>& dense_spring_planes() const noexcept { return dense_springs_; }
 
   [[nodiscard]] Energies energies() const;
   // The state in id order, with the tray displacement of plane `tray_plane` (if any).
