@@ -25,7 +25,8 @@ using namespace shakebox;
 namespace fs = std::filesystem;
 
 namespace {
-// 60 spheres in three layers, moved for a few hundred steps: a neighbour list with entries and springs.
+// 60 spheres in layers (three unless told), moved for a few hundred steps: a neighbour list with entries
+// and springs.
 // shaking: a [shaking] table's lines, if any.
 io::Config small_config(const std::string& tangential = "cundall-strack", int layers = 3,
                         const std::string& shaking = "") {
