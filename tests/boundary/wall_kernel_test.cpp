@@ -92,7 +92,8 @@ TEST(WallKernel, CandidatesGiveTheForcesOfTheFullLoop) {
 }
 
 namespace {
-// Every law the floor's dense loop can take: those without history.
+// The laws without history, which the update pass also evaluates on the floor (those
+// with a spring: expect_dense_springs_follow_the_general_path).
 template <class Law>
 void expect_floor_contact_equals_general_plane(std::uint64_t seed) {
   const boundary::Plane floor{"floor", {0, 0, 0}, {0, 0, 1}, boundary::Motion::sinusoidal({1, 0, 0}, 0.025, 20.0, 0.0),
